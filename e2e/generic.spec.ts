@@ -1,0 +1,591 @@
+/**
+ * The generic suite: what every lesson must do, run over every lesson the
+ * build finds (e2e/lessons.ts). Nothing here names a lesson; a new lesson is
+ * covered by adding its folder.
+ *
+ * Every test fails on any console error, uncaught error, CSP violation or
+ * alert() of its pages (the guard fixture in e2e/helpers.ts).
+ */
+import AxeBuilder from '@axe-core/playwright';
+import type { Locator, Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import {
+  Guard,
+  decimals,
+  expect,
+  frame,
+  hashes,
+  invalidParams,
+  openLesson,
+  params,
+  sameValue,
+  schemaOf,
+  seedOf,
+  snapshots,
+  test,
+  waitForLesson,
+  type ParamSpec,
+  type Params,
+  type Schema,
+} from './helpers';
+import { expectationFor, hostileQueries } from './hostile';
+import { lessons, type E2ELesson } from './lessons';
+
+const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'];
+/** Hostile query strings per lesson, and how many one test loads. */
+const HOSTILE_COUNT = 200;
+const HOSTILE_CHUNK = 50;
+/** The controls test is split in this many tests (control i goes to part i mod PARTS). */
+const CONTROL_PARTS = 3;
+const REMOUNTS = 30;
+
+async function axe(page: Page, what: string): Promise<void> {
+  const result = await new AxeBuilder({ page }).withTags(AXE_TAGS).analyze();
+  const report = result.violations
+    .map(
+      (v) =>
+        `- ${v.id} (${v.impact}): ${v.help}\n  ${v.helpUrl}\n` +
+        v.nodes
+          .slice(0, 8)
+          .map((n) => `    ${n.target.join(' ')}\n      ${(n.failureSummary ?? '').replace(/\n/g, '\n      ')}`)
+          .join('\n'),
+    )
+    .join('\n');
+  expect(result.violations, `axe found accessibility violations on ${what}:\n${report}`).toEqual([]);
+}
+
+function url(lesson: E2ELesson, search = ''): string {
+  return `${lesson.path}${search}`;
+}
+
+// ---------------------------------------------------------------------------
+
+test.describe('site', () => {
+  test('lessons were found', async () => {
+    expect(lessons.length, 'no lessons/<slug>/ with lesson.md and lesson.ts').toBeGreaterThan(0);
+  });
+
+  test('home page lists every lesson in order, and has no axe violations', async ({ page }) => {
+    await page.goto('./');
+    await expect(page.locator('h1')).toBeVisible();
+    const links = await page.locator('.lesson-list a[href]').evaluateAll((as) =>
+      as.map((a) => ({ href: (a as HTMLAnchorElement).href, text: a.textContent ?? '' })),
+    );
+    const base = new URL('./', page.url()).href;
+    expect(links.map((l) => l.href)).toEqual(lessons.map((l) => new URL(l.path, base).href));
+    lessons.forEach((l, i) => expect(links[i].text).toContain(l.title));
+    await axe(page, 'the home page');
+  });
+
+  test('prev/next links point to the neighbouring lessons', async ({ page }) => {
+    for (let i = 0; i < lessons.length; i++) {
+      await page.goto(url(lessons[i]));
+      const base = page.url().replace(/[?#].*$/, '');
+      const hrefOf = async (rel: string) => {
+        const a = page.locator(`.pager a[rel="${rel}"]`);
+        return (await a.count()) ? new URL((await a.getAttribute('href'))!, base).href : null;
+      };
+      const expected = (l?: E2ELesson) => (l ? new URL(`../${l.slug}/`, base).href : null);
+      expect(await hrefOf('prev'), `${lessons[i].slug}: previous`).toBe(expected(lessons[i - 1]));
+      expect(await hrefOf('next'), `${lessons[i].slug}: next`).toBe(expected(lessons[i + 1]));
+    }
+  });
+
+  test('built HTML reads without JavaScript: h1, prose and math', async ({ browser, baseURL }) => {
+    const context = await browser.newContext({ javaScriptEnabled: false, baseURL });
+    const guard = new Guard();
+    context.on('console', (m) => m.type() === 'error' && guard.problems.push({ kind: 'console.error', text: m.text(), url: m.page()?.url() ?? '' }));
+    const page = await context.newPage();
+    try {
+      for (const l of lessons) {
+        await page.goto(url(l));
+        await expect(page.locator('article h1'), l.slug).toHaveText(l.title);
+        expect(await page.locator('article p').count(), `${l.slug}: paragraphs`).toBeGreaterThan(2);
+        const md = readFileSync(fileURLToPath(new URL(`../lessons/${l.slug}/lesson.md`, import.meta.url)), 'utf8');
+        if (/\$[^$\s][^$]*\$/.test(md)) expect(await page.locator('article math').count(), `${l.slug}: <math> elements`).toBeGreaterThan(0);
+        await expect(page.locator('figure[data-figure]')).toHaveCount(l.figures.length);
+      }
+      guard.expectClean('pages without JavaScript');
+    } finally {
+      await context.close();
+    }
+  });
+});
+
+// ---------------------------------------------------------------------------
+
+for (const lesson of lessons) {
+  test.describe(`lesson ${lesson.slug}`, () => {
+    test('loads clean; every figure draws something', async ({ page, guard }) => {
+      await openLesson(page, url(lesson));
+      const hook = await page.evaluate(() => ({ id: window.__lesson!.id, figures: window.__lesson!.figures, webgl2: window.__lesson!.info().webgl2 }));
+      expect(hook.id).toBe(lesson.slug);
+      expect(hook.webgl2, 'WebGL2 in this Chromium').toBe(true);
+      expect(hook.figures, 'figures mounted, in lesson.md order').toEqual(lesson.figures);
+      const snaps = await snapshots(page);
+      for (const id of lesson.figures) {
+        expect(snaps[id], `figure ${id} has a canvas`).toBeTruthy();
+        expect(snaps[id].nonBackground, `figure ${id} is not blank`).toBeGreaterThan(0.01);
+      }
+      await expect(page.locator('.notice')).toHaveCount(0);
+      guard.expectClean(lesson.slug);
+    });
+
+    for (let part = 0; part < CONTROL_PARTS; part++) {
+      test(`controls change the pixels and the URL, and the URL restores them (part ${part + 1}/${CONTROL_PARTS})`, async ({ page, context }) => {
+        test.setTimeout(120_000);
+        await openLesson(page, url(lesson));
+        const schema = await schemaOf(page);
+        const all = await visibleControls(page);
+        expect(all.length, 'visible .param-control elements').toBeGreaterThan(0);
+        const mine = all.filter((_, i) => i % CONTROL_PARTS === part);
+        const fresh = await context.newPage();
+        const failures: string[] = [];
+        for (const c of mine) {
+          await openLesson(page, url(lesson));
+          const beforeHash = await hashes(page);
+          const beforeParams = await params(page);
+          const beforeSearch = await page.evaluate(() => location.search);
+          const control = page.locator(c.selector);
+          const what = await changeControl(control, c, schema, beforeParams);
+          if (!what) {
+            failures.push(`${c.label}: found no other valid value to set`);
+            continue;
+          }
+          await frame(page);
+          const afterHash = await hashes(page);
+          const afterParams = await params(page);
+          if (sameValue(afterParams[c.param], beforeParams[c.param])) failures.push(`${c.label}: ${what} did not change __lesson.params.${c.param}`);
+          if (Object.keys(afterHash).every((id) => afterHash[id] === beforeHash[id])) failures.push(`${c.label}: ${what} changed no figure's pixels`);
+          let search = beforeSearch;
+          await expect
+            .poll(async () => (search = await page.evaluate(() => location.search)), { message: `${c.label}: URL after ${what}`, timeout: 3000 })
+            .not.toBe(beforeSearch)
+            .catch(() => failures.push(`${c.label}: ${what} did not change location.search (still ${JSON.stringify(beforeSearch)})`));
+          // The debounce may still be running for a later value: read the settled state.
+          await page.waitForTimeout(300);
+          search = await page.evaluate(() => location.search);
+          const settledParams = await params(page);
+          const settledHash = await hashes(page);
+          await openLesson(fresh, url(lesson, search));
+          const restoredParams = await params(fresh);
+          const restoredHash = await hashes(fresh);
+          for (const k of Object.keys(schema)) {
+            if (!sameValue(restoredParams[k], settledParams[k])) {
+              failures.push(`${c.label}: ${search} restores ${k}=${JSON.stringify(restoredParams[k])}, not ${JSON.stringify(settledParams[k])}`);
+            }
+          }
+          for (const id of Object.keys(settledHash)) {
+            if (restoredHash[id] !== settledHash[id]) failures.push(`${c.label}: ${search} restores different pixels in figure ${id}`);
+          }
+          if (await fresh.locator('.notice').count()) failures.push(`${c.label}: ${search} shows a notice: ${await fresh.locator('.notice').first().textContent()}`);
+        }
+        expect(failures, failures.join('\n')).toEqual([]);
+      });
+    }
+
+    test('keyboard only: Tab reaches every control, arrow keys change them', async ({ page }) => {
+      test.setTimeout(120_000);
+      await openLesson(page, url(lesson));
+      const expected = await page.evaluate(() => {
+        const sel = 'a[href], button, input, select, textarea, summary, [tabindex]';
+        let n = 0;
+        const inFigures: { key: string; desc: string; param: boolean }[] = [];
+        for (const e of document.querySelectorAll<HTMLElement>(sel)) {
+          e.dataset.e2eFocus = String(n++);
+          const disabled = (e as HTMLInputElement).disabled === true;
+          if (disabled || e.tabIndex < 0 || !e.checkVisibility({ visibilityProperty: true })) continue;
+          if (!e.closest('figure[data-figure]')) continue;
+          const desc = `${e.tagName.toLowerCase()}${e.id ? `#${e.id}` : ''}${(e as HTMLInputElement).type ? `[type=${(e as HTMLInputElement).type}]` : ''} "${(e.getAttribute('aria-label') ?? e.textContent ?? '').trim().slice(0, 30)}"`;
+          inFigures.push({ key: e.dataset.e2eFocus, desc, param: e.classList.contains('param-control') });
+        }
+        return { total: n, inFigures };
+      });
+      expect(expected.inFigures.some((e) => e.param), 'a focusable .param-control').toBe(true);
+
+      // Tab from the top of the page, recording where focus goes.
+      await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+      const visited = new Set<string>();
+      const wanted = new Set(expected.inFigures.map((e) => e.key));
+      let first: string | null = null;
+      for (let i = 0; i < expected.total + 20 && [...wanted].some((k) => !visited.has(k)); i++) {
+        await page.keyboard.press('Tab');
+        const key = await page.evaluate(() => (document.activeElement as HTMLElement | null)?.dataset.e2eFocus ?? null);
+        if (key === null) continue;
+        if (key === first) break; // wrapped around
+        first ??= key;
+        visited.add(key);
+      }
+      const missed = expected.inFigures.filter((e) => !visited.has(e.key)).map((e) => e.desc);
+      expect(missed, `not reachable with Tab:\n${missed.join('\n')}`).toEqual([]);
+
+      // Arrow keys and Space change each control; the lesson's params follow.
+      const failures: string[] = [];
+      const controls = await page.evaluate(() =>
+        [...document.querySelectorAll<HTMLElement>('figure[data-figure] input, figure[data-figure] select')]
+          .filter((e) => !(e as HTMLInputElement).disabled && e.checkVisibility({ visibilityProperty: true }))
+          .map((e) => {
+            const i = e as HTMLInputElement;
+            return {
+              key: e.dataset.e2eFocus!,
+              kind: e.tagName === 'SELECT' ? 'select' : i.type,
+              param: e.classList.contains('param-control') ? (e.dataset.param ?? null) : null,
+              atMax: i.type === 'range' || i.type === 'number' ? Number(i.value) >= Number(i.max) : false,
+              lastOption: e.tagName === 'SELECT' ? (e as HTMLSelectElement).selectedIndex === (e as HTMLSelectElement).options.length - 1 : false,
+              desc: `${e.tagName.toLowerCase()}#${e.id}`,
+            };
+          })
+          .filter((c) => ['range', 'number', 'select', 'checkbox'].includes(c.kind)),
+      );
+      for (const c of controls) {
+        const el = page.locator(`[data-e2e-focus="${c.key}"]`);
+        await el.focus();
+        const before = await el.evaluate((e) => ((e as HTMLInputElement).type === 'checkbox' ? String((e as HTMLInputElement).checked) : (e as HTMLInputElement).value));
+        const p0 = c.param ? (await params(page))[c.param] : undefined;
+        const key =
+          c.kind === 'range' ? (c.atMax ? 'ArrowLeft' : 'ArrowRight') : c.kind === 'number' ? (c.atMax ? 'ArrowDown' : 'ArrowUp') : c.kind === 'select' ? (c.lastOption ? 'ArrowUp' : 'ArrowDown') : 'Space';
+        await page.keyboard.press(key);
+        const after = await el.evaluate((e) => ((e as HTMLInputElement).type === 'checkbox' ? String((e as HTMLInputElement).checked) : (e as HTMLInputElement).value));
+        if (after === before) failures.push(`${c.desc}: ${key} did not change its value (${before})`);
+        if (c.param) {
+          const p1 = (await params(page))[c.param];
+          if (sameValue(p0, p1)) failures.push(`${c.desc}: ${key} did not change __lesson.params.${c.param}`);
+        }
+      }
+      expect(failures, failures.join('\n')).toEqual([]);
+    });
+
+    test('axe: the lesson page and each embedded figure', async ({ page }) => {
+      test.setTimeout(120_000);
+      await openLesson(page, url(lesson));
+      await axe(page, `lessons/${lesson.slug}/`);
+      for (const id of lesson.figures) {
+        await openLesson(page, url(lesson, `?embed=1&figure=${id}`));
+        await axe(page, `lessons/${lesson.slug}/?embed=1&figure=${id}`);
+      }
+    });
+
+    test('embed mode: the figure alone, and its height posted to the parent frame', async ({ page, baseURL }) => {
+      test.setTimeout(90_000);
+      for (const id of lesson.figures) {
+        await openLesson(page, url(lesson, `?embed=1&figure=${id}`));
+        for (const chrome of ['.site-header', '.site-footer', '.pager', 'article']) {
+          await expect(page.locator(chrome), `${id}: ${chrome} in embed mode`).toBeHidden();
+        }
+        const fig = page.locator(`figure[data-figure="${id}"]`);
+        await expect(fig).toBeVisible();
+        await expect(page.locator('figure[data-figure]')).toHaveCount(1);
+        await expect(fig.locator('canvas')).toBeVisible();
+        await expect(fig.locator('.controls')).toBeVisible();
+        expect(Object.keys(await hashes(page))).toEqual([id]);
+      }
+      // An instructor's page, on the same origin, resizing the iframe as an LMS does.
+      const parentUrl = new URL('__e2e/parent.html', baseURL).href;
+      await page.route(parentUrl, (route) =>
+        route.fulfill({
+          contentType: 'text/html',
+          body: `<!doctype html><html lang="en"><title>parent</title><body style="margin:0">
+<iframe id="f" title="figure" style="width:800px;height:300px;border:0"></iframe>
+<script>
+window.__heights = [];
+addEventListener('message', (e) => {
+  if (e.source !== document.getElementById('f').contentWindow) return;
+  if (!e.data || e.data.subject !== 'lti.frameResize') return;
+  window.__heights.push(e.data.height);
+  document.getElementById('f').style.height = e.data.height + 'px';
+});
+</script></body></html>`,
+        }),
+      );
+      for (const id of lesson.figures) {
+        await page.goto(parentUrl);
+        const src = new URL(url(lesson, `?embed=1&figure=${id}`), baseURL).href;
+        await page.evaluate((s) => ((document.getElementById('f') as HTMLIFrameElement).src = s), src);
+        await expect.poll(() => page.frames().find((f) => f.url() === src)?.url() ?? null, { message: 'iframe loads' }).toBe(src);
+        const child = page.frames().find((f) => f.url() === src)!;
+        await child.evaluate(async () => {
+          while (!window.__lesson) await new Promise((r) => setTimeout(r, 10));
+          await window.__lesson.ready;
+        });
+        await expect.poll(() => page.evaluate(() => (window as unknown as { __heights: number[] }).__heights.length), { message: `${id}: a lti.frameResize message` }).toBeGreaterThan(0);
+        await page.waitForTimeout(500); // let resizes settle
+        const heights = await page.evaluate(() => (window as unknown as { __heights: number[] }).__heights);
+        const docHeight = await child.evaluate(() => document.documentElement.getBoundingClientRect().height);
+        const last = heights[heights.length - 1];
+        expect(last, `${id}: posted height`).toBeGreaterThan(100);
+        expect(Math.abs(last - docHeight), `${id}: posted ${last}, document is ${docHeight} px (messages ${heights.join(', ')})`).toBeLessThanOrEqual(3);
+        expect(heights.length, `${id}: resize messages keep coming (${heights.join(', ')})`).toBeLessThan(20);
+      }
+    });
+
+    for (let start = 0; start < HOSTILE_COUNT; start += HOSTILE_CHUNK) {
+      const seed = seedOf(lesson.slug);
+      const end = Math.min(HOSTILE_COUNT, start + HOSTILE_CHUNK);
+      test(`hostile query strings ${start + 1}–${end} of ${HOSTILE_COUNT} (seed ${seed}) are harmless and leave valid state`, async ({ page, guard }) => {
+        test.setTimeout(150_000);
+        guard.disabled = true; // checked per URL below, with the URL in the message
+        await openLesson(page, url(lesson));
+        const schema = await schemaOf(page);
+        const baselineScripts = await page.evaluate(() => document.scripts.length);
+        guard.expectClean('the clean page');
+        const queries = hostileQueries(schema, lesson.figures, seed, HOSTILE_COUNT).slice(start, end);
+        const failures: string[] = [];
+        const t0 = Date.now();
+        for (const [i, q] of queries.entries()) {
+          const mark = guard.mark();
+          const target = url(lesson, q);
+          const label = `#${start + i + 1} ${q.length > 140 ? `${q.slice(0, 140)}…` : q}`;
+          try {
+            await openLesson(page, target);
+          } catch (e) {
+            failures.push(`${label}: page did not load: ${(e as Error).message.split('\n')[0]}`);
+            continue;
+          }
+          const s = await page.evaluate(inspectState);
+          for (const p of guard.since(mark)) failures.push(`${label}: [${p.kind}] ${p.text.split('\n')[0]}`);
+          if (s.injected) failures.push(`${label}: ${s.injected} injected element(s) (img[src=x], [onerror], [onload])`);
+          if (s.scripts !== baselineScripts) failures.push(`${label}: ${s.scripts} <script> elements, expected ${baselineScripts}`);
+          for (const why of invalidParams(schema, s.params)) failures.push(`${label}: invalid state ${why}`);
+          for (const why of controlMismatches(schema, s.params, s.controls)) failures.push(`${label}: control ${why}`);
+          const exp = expectationFor(schema, lesson.figures, s.search);
+          if (exp.embed !== s.embed) failures.push(`${label}: embed mode is ${s.embed}, expected ${exp.embed}`);
+          if (exp.notice && s.notices.length === 0) failures.push(`${label}: no visible .notice, though: ${exp.reasons.join('; ')}`);
+          if (exp.quiet && s.notices.length > 0) failures.push(`${label}: notice for a valid address: ${s.notices[0]}`);
+          for (const [k, v] of Object.entries(exp.values)) {
+            if (!sameValue(s.params[k], v)) failures.push(`${label}: ${k} is ${JSON.stringify(s.params[k])}, the URL said ${JSON.stringify(v)}`);
+          }
+        }
+        const seconds = (Date.now() - t0) / 1000;
+        test.info().annotations.push({ type: 'timing', description: `${queries.length} loads in ${seconds.toFixed(1)} s` });
+        console.log(`[${lesson.slug}] hostile ${start + 1}–${end}: ${queries.length} loads in ${seconds.toFixed(1)} s`);
+        expect(failures, `${failures.length} problem(s):\n${failures.slice(0, 40).join('\n')}`).toEqual([]);
+      });
+    }
+
+    test('context loss and restore: a notice, then the same pixels', async ({ page }) => {
+      await openLesson(page, url(lesson));
+      const before = await hashes(page);
+      for (const id of lesson.figures) {
+        const fig = page.locator(`figure[data-figure="${id}"]`);
+        const status = fig.locator('.figure-status');
+        await fig.locator('canvas').evaluate((c) => {
+          const ext = (c as HTMLCanvasElement).getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+          (c as unknown as { __e2eLose: WEBGL_lose_context }).__e2eLose = ext;
+          ext.loseContext();
+        });
+        await expect(status, `${id}: a notice while the context is lost`).toHaveText(/\S/);
+        await expect(status).toBeVisible();
+        await fig.locator('canvas').evaluate((c) => (c as unknown as { __e2eLose: WEBGL_lose_context }).__e2eLose.restoreContext());
+        await expect(status, `${id}: notice cleared after restore`).toHaveText('');
+        await frame(page);
+        expect(await page.evaluate((f) => window.__lesson!.info().figures[f].lost, id)).toBe(false);
+        expect(await hashes(page), `${id}: pixels after restore`).toEqual(before);
+      }
+    });
+
+    test(`${REMOUNTS} remounts: no context warnings, no leaks, same pixels`, async ({ page, guard }) => {
+      test.setTimeout(120_000);
+      await openLesson(page, url(lesson));
+      const before = await hashes(page);
+      const baseline = await page.evaluate(() => window.__lesson!.info());
+      for (let i = 0; i < REMOUNTS; i++) await page.evaluate(() => window.__lesson!.remount());
+      const after = await hashes(page);
+      const info = await page.evaluate(() => window.__lesson!.info());
+      const warnings = guard.messages.filter((m) => /too many active webgl contexts/i.test(m.text));
+      expect(warnings.map((w) => w.text), 'Chromium warned about WebGL contexts').toEqual([]);
+      expect(info.stats.leakedGeometries, 'geometries still counted when a stage was disposed').toBe(0);
+      expect(info.stats.leakedTextures, 'textures still counted when a stage was disposed').toBe(0);
+      expect(info.stats.active, 'active stages').toBe(lesson.figures.length);
+      expect(info.stats.mounted - info.stats.disposed).toBe(lesson.figures.length);
+      for (const id of lesson.figures) {
+        expect(info.figures[id].memory, `${id}: renderer.info.memory after ${REMOUNTS} remounts`).toEqual(baseline.figures[id].memory);
+      }
+      expect(after, 'pixels after remounting').toEqual(before);
+    });
+
+    test('without WebGL2: a fallback per figure, the prose intact, no errors', async ({ page }) => {
+      await page.addInitScript(() => {
+        const original = HTMLCanvasElement.prototype.getContext;
+        HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+          if (type === 'webgl2') return null;
+          return (original as (...a: unknown[]) => RenderingContext | null).call(this, type, ...rest);
+        } as typeof HTMLCanvasElement.prototype.getContext;
+      });
+      await openLesson(page, url(lesson));
+      const fallbacks = page.locator('.figure-fallback');
+      await expect(fallbacks).toHaveCount(lesson.figures.length);
+      for (let i = 0; i < lesson.figures.length; i++) await expect(fallbacks.nth(i)).toBeVisible();
+      await expect(page.locator('article h1')).toHaveText(lesson.title);
+      expect(await page.locator('article p').count()).toBeGreaterThan(2);
+      expect(await page.evaluate(() => window.__lesson!.info().webgl2)).toBe(false);
+      expect(await page.locator('figure[data-figure] canvas[role="img"]').count(), 'no WebGL canvases').toBe(0);
+    });
+  });
+}
+
+// ---------------------------------------------------------------------------
+// Helpers of this suite.
+
+interface ControlRef {
+  selector: string;
+  label: string;
+  param: string;
+  kind: 'range' | 'select' | 'checkbox' | 'number';
+  point?: number;
+  axis?: number;
+}
+
+/** The visible, enabled schema controls, in page order, with a stable selector each. */
+async function visibleControls(page: Page): Promise<ControlRef[]> {
+  return page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('.param-control')]
+      .filter((e) => !(e as HTMLInputElement).disabled && e.checkVisibility({ visibilityProperty: true }))
+      .map((e) => {
+        const param = e.dataset.param!;
+        const point = e.dataset.point;
+        const axis = e.dataset.axis;
+        const kind = (e.tagName === 'SELECT' ? 'select' : (e as HTMLInputElement).type) as 'range' | 'select' | 'checkbox' | 'number';
+        let selector = `.param-control[data-param="${param}"]`;
+        if (point !== undefined) selector += `[data-point="${point}"][data-axis="${axis}"]`;
+        return {
+          selector,
+          label: `${param}${point !== undefined ? `[${point}][${axis}]` : ''} (${kind})`,
+          param,
+          kind,
+          point: point === undefined ? undefined : Number(point),
+          axis: axis === undefined ? undefined : Number(axis),
+        };
+      }),
+  );
+}
+
+const snap = (x: number, min: number, max: number, step: number) =>
+  Number(Math.min(max, Math.max(min, min + Math.round((x - min) / step) * step)).toFixed(decimals(step)));
+
+/** Sets another valid value the way a user would; returns what it did, or null. */
+async function changeControl(control: Locator, c: ControlRef, schema: Schema, values: Params): Promise<string | null> {
+  const spec: ParamSpec = schema[c.param];
+  if (c.kind === 'checkbox') {
+    await control.click();
+    return 'a click';
+  }
+  if (c.kind === 'select' && spec.type === 'select') {
+    const options = Object.keys(spec.options);
+    const next = options.find((o) => o !== values[c.param]);
+    if (next === undefined) return null;
+    await control.selectOption(next);
+    return `choosing ${next}`;
+  }
+  if (c.kind === 'range' && spec.type === 'range') {
+    const cur = values[c.param] as number;
+    const candidates = [spec.max, spec.min, snap(spec.min + 0.37 * (spec.max - spec.min), spec.min, spec.max, spec.step)];
+    const v = candidates.find((x) => Math.abs(x - cur) > spec.step / 2);
+    if (v === undefined) return null;
+    await control.evaluate((e, value) => {
+      const input = e as HTMLInputElement;
+      input.value = String(value);
+      input.dispatchEvent(new Event('input', { bubbles: true }));
+      input.dispatchEvent(new Event('change', { bubbles: true }));
+    }, v);
+    return `setting ${v}`;
+  }
+  if (c.kind === 'number' && spec.type === 'points' && c.point !== undefined && c.axis !== undefined) {
+    const pts = values[c.param] as number[][];
+    const d = c.axis;
+    const cur = pts[c.point][d];
+    const lo = spec.min[d];
+    const hi = spec.max[d];
+    let v: number;
+    if (spec.sortedAxis === d) {
+      // Stay between the neighbours, so the order (key times) holds.
+      const prev = c.point > 0 ? pts[c.point - 1][d] : lo;
+      const next = c.point < pts.length - 1 ? pts[c.point + 1][d] : hi;
+      v = cur - prev >= next - cur ? snap((prev + cur) / 2, lo, hi, spec.step) : snap((cur + next) / 2, lo, hi, spec.step);
+      if (Math.abs(v - cur) < spec.step / 2) return null;
+    } else {
+      const delta = 0.25 * (hi - lo);
+      v = snap(cur + delta <= hi ? cur + delta : cur - delta, lo, hi, spec.step);
+    }
+    const text = v.toFixed(decimals(spec.step));
+    await control.fill(text);
+    return `typing ${text}`;
+  }
+  return null;
+}
+
+interface PageState {
+  search: string;
+  params: Params;
+  embed: boolean;
+  notices: string[];
+  injected: number;
+  scripts: number;
+  controls: { param: string; point?: string; axis?: string; kind: string; value: string; checked: boolean; options: string[] | null }[];
+}
+
+/** Runs in the page: everything the hostile-URL test checks, in one round trip. */
+function inspectState(): PageState {
+  const controls = [...document.querySelectorAll<HTMLElement>('.param-control')].map((e) => {
+    const i = e as HTMLInputElement;
+    return {
+      param: e.dataset.param ?? '',
+      point: e.dataset.point,
+      axis: e.dataset.axis,
+      kind: e.tagName === 'SELECT' ? 'select' : i.type,
+      value: i.value,
+      checked: i.checked,
+      options: e.tagName === 'SELECT' ? [...(e as HTMLSelectElement).options].map((o) => o.value) : null,
+    };
+  });
+  return {
+    search: location.search,
+    params: window.__lesson!.params,
+    embed: document.documentElement.classList.contains('embed'),
+    notices: [...document.querySelectorAll<HTMLElement>('.notice')].filter((n) => n.checkVisibility()).map((n) => n.textContent ?? ''),
+    injected: document.querySelectorAll('img[src="x"], [onerror], [onload], svg script').length,
+    scripts: document.scripts.length,
+    controls,
+  };
+}
+
+/** Controls that show something other than the state, or an invalid value. */
+function controlMismatches(schema: Schema, values: Params, controls: PageState['controls']): string[] {
+  const out: string[] = [];
+  const counts = new Map<string, number>();
+  for (const c of controls) {
+    const spec = schema[c.param];
+    if (!spec) {
+      out.push(`${c.param}: a .param-control for no schema parameter`);
+      continue;
+    }
+    const v = values[c.param];
+    if (spec.type === 'range') {
+      const x = Number(c.value);
+      if (!(x >= spec.min && x <= spec.max)) out.push(`${c.param} shows ${c.value}, outside [${spec.min}, ${spec.max}]`);
+      if (Math.abs(x - (v as number)) > spec.step / 2) out.push(`${c.param} shows ${c.value}, the state is ${v}`);
+    } else if (spec.type === 'select') {
+      if (!Object.prototype.hasOwnProperty.call(spec.options, c.value)) out.push(`${c.param} shows ${JSON.stringify(c.value)}, not an option`);
+      if (c.value !== v) out.push(`${c.param} shows ${c.value}, the state is ${v}`);
+    } else if (spec.type === 'checkbox') {
+      if (c.checked !== v) out.push(`${c.param} shows ${c.checked}, the state is ${v}`);
+    } else if (spec.type === 'points') {
+      counts.set(c.param, (counts.get(c.param) ?? 0) + 1);
+      const i = Number(c.point);
+      const d = Number(c.axis);
+      const x = Number(c.value);
+      if (c.value === '' || !(x >= spec.min[d] && x <= spec.max[d])) out.push(`${c.param}[${i}][${d}] shows ${JSON.stringify(c.value)}, outside [${spec.min[d]}, ${spec.max[d]}]`);
+      const want = (v as number[][])[i]?.[d];
+      if (want === undefined || Math.abs(x - want) > spec.step / 2) out.push(`${c.param}[${i}][${d}] shows ${c.value}, the state is ${want}`);
+    }
+  }
+  for (const [param, n] of counts) {
+    const spec = schema[param];
+    const pts = values[param] as number[][];
+    if (spec.type === 'points' && n !== pts.length * spec.axes.length) out.push(`${param}: ${n} number fields for ${pts.length} points of ${spec.axes.length}`);
+  }
+  return out;
+}
+
+// Unused until a test needs it directly; kept so per-lesson specs can reuse the pattern.
+export { waitForLesson };

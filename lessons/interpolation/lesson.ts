@@ -1,0 +1,269 @@
+/**
+ * Interpolation: the schema (every control, its range and default) and the
+ * wiring of the four figures. The math is in src/core/interpolation.ts.
+ */
+import {
+  armAngleLerp,
+  armEndpointLerp,
+  armLength,
+  bezier,
+  sampleLinear,
+} from '../../src/core/interpolation';
+import { css, palette } from '../../src/render/theme';
+import { defineLesson } from '../../src/ui/lesson';
+import type { ParamValues } from '../../src/ui/params';
+import { activeControlRows, ArcLength, controlPoints, keyArrays, MAX_DEGREE } from './model';
+import { createArmScene } from './scene-arm';
+import { createArcLengthScene } from './scene-arclength';
+import { createBezierScene } from './scene-bezier';
+import { createKeyframeScene } from './scene-keyframes';
+
+const params = {
+  t: { type: 'range', label: 'Time t', min: 0, max: 1, step: 0.001, default: 0.35, digits: 2 },
+  keys: {
+    type: 'points',
+    label: 'Keyframes (time, x, y)',
+    axes: ['time', 'x', 'y'],
+    min: [0, -1, -1],
+    max: [1, 1, 1],
+    step: 0.01,
+    minCount: 2,
+    maxCount: 6,
+    sortedAxis: 0,
+    default: [
+      [0, -0.85, -0.55],
+      [0.2, -0.45, 0.6],
+      [0.75, 0.35, 0.45],
+      [1, 0.85, -0.5],
+    ],
+  },
+  degree: { type: 'range', label: 'Bézier degree n', min: 1, max: MAX_DEGREE, step: 1, default: 3 },
+  ctrl: {
+    type: 'points',
+    label: 'Control points (start, attractors, end)',
+    axes: ['x', 'y'],
+    min: [-1, -1],
+    max: [1, 1],
+    step: 0.01,
+    minCount: MAX_DEGREE + 1,
+    maxCount: MAX_DEGREE + 1,
+    default: [
+      [-0.9, -0.6],
+      [-0.75, 0.75],
+      [0.6, 0.8],
+      [0.1, -0.2],
+      [-0.2, 0.9],
+      [0.5, -0.9],
+      [0.9, -0.35],
+    ],
+  },
+  construction: { type: 'checkbox', label: 'Draw de Casteljau’s construction', default: true },
+  constantSpeed: { type: 'checkbox', label: 'Move at constant speed (arc length)', default: false },
+  samples: { type: 'range', label: 'Arc-length table samples', min: 2, max: 200, step: 1, default: 12 },
+  trail: { type: 'range', label: 'Trail samples', min: 4, max: 40, step: 1, default: 16 },
+  armMode: {
+    type: 'select',
+    label: 'Interpolate the arm’s',
+    options: { endpoint: 'endpoint position', angle: 'rotation angle' },
+    default: 'endpoint',
+  },
+  armFrom: { type: 'range', label: 'Start angle', min: -180, max: 180, step: 1, default: 20, unit: '°' },
+  armTo: { type: 'range', label: 'End angle', min: -180, max: 180, step: 1, default: 160, unit: '°' },
+} as const;
+
+type P = ParamValues<typeof params>;
+
+const PLOT_SAMPLES = 201;
+const uAxis = Float64Array.from({ length: PLOT_SAMPLES }, (_, i) => i / (PLOT_SAMPLES - 1));
+
+function keyframePlots(p: P) {
+  const times = new Float64Array(p.keys.length);
+  const values = new Float64Array(2 * p.keys.length);
+  keyArrays(p, times, values);
+  const x = new Float64Array(PLOT_SAMPLES);
+  const y = new Float64Array(PLOT_SAMPLES);
+  const out = new Float64Array(2);
+  uAxis.forEach((u, i) => {
+    sampleLinear(out, times, values, 2, u);
+    x[i] = out[0];
+    y[i] = out[1];
+  });
+  return { x, y };
+}
+
+/** Speed by central differences of sampled positions: honest about what the figure moves. */
+function speedOf(px: Float64Array, py: Float64Array): Float64Array {
+  const n = px.length;
+  const h = 1 / (n - 1);
+  const v = new Float64Array(n);
+  for (let i = 0; i < n; i++) {
+    const a = Math.max(0, i - 1);
+    const b = Math.min(n - 1, i + 1);
+    v[i] = Math.hypot(px[b] - px[a], py[b] - py[a]) / ((b - a) * h);
+  }
+  return v;
+}
+
+function curvePath(p: P, constantSpeed: boolean) {
+  const pts = controlPoints(p, new Float64Array(2 * (MAX_DEGREE + 1)));
+  const arc = new ArcLength();
+  arc.update(pts, p.samples);
+  const x = new Float64Array(PLOT_SAMPLES);
+  const y = new Float64Array(PLOT_SAMPLES);
+  const out = new Float64Array(2);
+  uAxis.forEach((u, i) => {
+    bezier(out, pts, 2, arc.parameterAt(u, constantSpeed));
+    x[i] = out[0];
+    y[i] = out[1];
+  });
+  return { x, y };
+}
+
+const fmt = (x: number) => x.toFixed(2);
+
+export default defineLesson({
+  id: 'interpolation',
+  params,
+  clock: { param: 't', duration: 4 },
+  figures: {
+    keyframes: {
+      title: 'Linear interpolation between keyframes',
+      description:
+        'A path through 2D keyframes; a dot moves along it as time runs. Below, a timeline shows each key at its time and the playhead at t. Dots along the path mark equal steps of time.',
+      controls: ['t', 'keys'],
+      scene: createKeyframeScene,
+      plots: [
+        {
+          id: 'keyframe-position',
+          title: 'Position against time',
+          x: { label: 'time t' },
+          y: { label: 'coordinate' },
+          series: [
+            { label: 'x(t)', color: css(palette.blue) },
+            { label: 'y(t)', color: css(palette.vermillion) },
+          ],
+          data: (p) => {
+            const { x, y } = keyframePlots(p);
+            return { x: uAxis, y: [x, y] };
+          },
+          cursor: (p) => p.t,
+          summary: (p) => `Each coordinate is a straight line between keys, with a kink at each of the ${p.keys.length} key times.`,
+        },
+        {
+          id: 'keyframe-speed',
+          title: 'Speed against time',
+          x: { label: 'time t' },
+          y: { label: 'speed' },
+          series: [{ label: 'speed', color: css(palette.green) }],
+          data: (p) => {
+            const { x, y } = keyframePlots(p);
+            return { x: uAxis, y: [speedOf(x, y)] };
+          },
+          cursor: (p) => p.t,
+          summary: () => 'The speed is constant within a segment and jumps at every key: linear interpolation is not smooth.',
+        },
+      ],
+      readouts: (p) => {
+        const times = new Float64Array(p.keys.length);
+        const values = new Float64Array(2 * p.keys.length);
+        keyArrays(p, times, values);
+        const out = sampleLinear(new Float64Array(2), times, values, 2, p.t);
+        return [
+          { label: 'position at t', value: `(${fmt(out[0])}, ${fmt(out[1])})` },
+          { label: 'keys', value: String(p.keys.length) },
+        ];
+      },
+    },
+    bezier: {
+      title: 'Bézier interpolation by de Casteljau’s construction',
+      description:
+        'A Bézier curve of degree n from the start point to the end point, pulled by the attractors. At time t, each level of de Casteljau’s construction interpolates the previous one, down to the single point on the curve; an arrow shows the velocity there.',
+      controls: ['t', 'degree', 'ctrl', 'construction'],
+      scene: createBezierScene,
+      activeRows: (p) => ({ ctrl: activeControlRows(p) }),
+      readouts: (p) => {
+        const pts = controlPoints(p, new Float64Array(2 * (MAX_DEGREE + 1)));
+        const b = bezier(new Float64Array(2), pts, 2, p.t);
+        return [
+          { label: 'degree', value: String(p.degree) },
+          { label: 'attractors', value: String(p.degree - 1) },
+          { label: `B(${p.t.toFixed(2)})`, value: `(${fmt(b[0])}, ${fmt(b[1])})` },
+        ];
+      },
+    },
+    arclength: {
+      title: 'Arc length: equal steps of t against equal steps of distance',
+      description:
+        'The same Bézier curve twice. Left: samples at equal steps of the parameter t, bunched where the curve is slow. Right: samples at equal steps of arc length s, evenly spaced. The moving dot follows t, or arc length when constant speed is on.',
+      controls: ['t', 'constantSpeed', 'samples', 'trail'],
+      scene: createArcLengthScene,
+      plots: [
+        {
+          id: 'arc-speed',
+          title: 'Speed of the moving dot against time',
+          x: { label: 'time' },
+          y: { label: 'speed' },
+          series: [{ label: 'speed', color: css(palette.green) }],
+          data: (p) => {
+            const { x, y } = curvePath(p, p.constantSpeed);
+            return { x: uAxis, y: [speedOf(x, y)] };
+          },
+          cursor: (p) => p.t,
+          summary: (p, d) => {
+            const v = Array.from(d.y[0]);
+            const lo = Math.min(...v), hi = Math.max(...v);
+            return p.constantSpeed
+              ? `With arc length on, the speed stays between ${fmt(lo)} and ${fmt(hi)}: flat, up to the table's resolution.`
+              : `Following t, the speed swings between ${fmt(lo)} and ${fmt(hi)}.`;
+          },
+        },
+      ],
+      readouts: (p) => {
+        const pts = controlPoints(p, new Float64Array(2 * (MAX_DEGREE + 1)));
+        const arc = new ArcLength();
+        const table = arc.update(pts, p.samples);
+        return [
+          { label: 'curve length (table)', value: fmt(table.s[table.s.length - 1]) },
+          { label: 'parameter at this time', value: arc.parameterAt(p.t, p.constantSpeed).toFixed(3) },
+        ];
+      },
+    },
+    arm: {
+      title: 'Choosing the animation variable: an arm',
+      description:
+        'An arm turning about its shoulder from the start angle to the end angle. Interpolating the endpoint position moves the hand on a straight line and the arm shrinks; interpolating the angle keeps its length.',
+      controls: ['t', 'armMode', 'armFrom', 'armTo'],
+      scene: createArmScene,
+      plots: [
+        {
+          id: 'arm-length',
+          title: 'Arm length against time',
+          x: { label: 'time t' },
+          y: { label: 'length', unit: 'arm lengths' },
+          series: [
+            { label: 'endpoint interpolated', color: css(palette.vermillion) },
+            { label: 'angle interpolated', color: css(palette.blue), dash: true },
+          ],
+          data: (p) => {
+            const a0 = (p.armFrom * Math.PI) / 180, a1 = (p.armTo * Math.PI) / 180;
+            const e = new Float64Array(PLOT_SAMPLES), g = new Float64Array(PLOT_SAMPLES);
+            const out = new Float64Array(2);
+            uAxis.forEach((u, i) => {
+              e[i] = armLength(armEndpointLerp(out, a0, a1, 1, u));
+              g[i] = armLength(armAngleLerp(out, a0, a1, 1, u));
+            });
+            return { x: uAxis, y: [e, g] };
+          },
+          cursor: (p) => p.t,
+          summary: (_, d) => `Interpolating the endpoint, the arm is as short as ${fmt(Math.min(...Array.from(d.y[0])))} arm lengths; interpolating the angle it stays 1.`,
+        },
+      ],
+      readouts: (p) => {
+        const a0 = (p.armFrom * Math.PI) / 180, a1 = (p.armTo * Math.PI) / 180;
+        const out = new Float64Array(2);
+        const len = armLength(p.armMode === 'endpoint' ? armEndpointLerp(out, a0, a1, 1, p.t) : armAngleLerp(out, a0, a1, 1, p.t));
+        return [{ label: 'arm length now', value: fmt(len), emphasis: len < 0.98 }];
+      },
+    },
+  },
+});

@@ -1,0 +1,46 @@
+/**
+ * End-to-end tests: headless Chromium with software WebGL2 (SwiftShader),
+ * against the built site served under a sub-path. `npm run test:e2e`
+ * (scripts/e2e.mjs) builds, serves and sets E2E_BASE_URL and CHROMIUM_PATH;
+ * a bare `npx playwright test` serves an existing dist/ itself.
+ */
+import { defineConfig } from '@playwright/test';
+import { CHROMIUM_ARGS, findInstalledChromium } from './scripts/find-chromium.mjs';
+
+const FALLBACK_PORT = 4327;
+const baseURL = process.env.E2E_BASE_URL ?? `http://127.0.0.1:${FALLBACK_PORT}/course/`;
+const executablePath = findInstalledChromium() ?? undefined;
+
+export default defineConfig({
+  testDir: 'e2e',
+  testMatch: '**/*.spec.ts',
+  fullyParallel: true,
+  workers: 2,
+  // Software GL on a busy machine: one retry on CI for pixel timing, none locally.
+  retries: process.env.CI ? 1 : 0,
+  reporter: 'list',
+  // SwiftShader is slow; a test may load dozens of pages.
+  timeout: 60_000,
+  expect: { timeout: 10_000 },
+  forbidOnly: Boolean(process.env.CI),
+  outputDir: 'test-results',
+  use: {
+    baseURL,
+    browserName: 'chromium',
+    headless: true,
+    viewport: { width: 1280, height: 800 },
+    // Figures start paused, so pixels are deterministic.
+    reducedMotion: 'reduce',
+    launchOptions: { executablePath, args: [...CHROMIUM_ARGS] },
+    trace: 'off',
+    screenshot: 'only-on-failure',
+  },
+  webServer: process.env.E2E_BASE_URL
+    ? undefined
+    : {
+        command: `node scripts/serve.mjs dist --base /course/ --port ${FALLBACK_PORT}`,
+        url: baseURL,
+        reuseExistingServer: true,
+        timeout: 20_000,
+      },
+});

@@ -1,0 +1,238 @@
+/**
+ * Lesson prose → HTML at build time: Markdown, math typeset to MathML
+ * (no TeX parsing in the browser, no inline styles), figure placeholders,
+ * predict-then-reveal questions, and source listings from src/core.
+ *
+ * Directives, each on lines of their own:
+ *
+ *   ::: figure <id>                ::: question choice          ::: question numeric <answer> ± <tol> [unit]
+ *   caption (Markdown)             prompt (Markdown)            prompt (Markdown)
+ *   source: module.fn, module.fn   - [ ] wrong :: feedback      > explanation shown after checking
+ *   :::                            - [x] right :: feedback      :::
+ *                                  > explanation
+ *                                  :::
+ */
+import MarkdownIt from 'markdown-it';
+
+type Markdown = InstanceType<typeof MarkdownIt>;
+import temml from 'temml';
+import { coreSource } from './source.ts';
+
+export interface RenderContext {
+  /** Repository root, to find src/core. */
+  root: string;
+  /** For error messages. */
+  file: string;
+}
+
+export interface RenderedLesson {
+  html: string;
+  figures: string[];
+  questions: number;
+}
+
+function tex(source: string, displayMode: boolean, file: string): string {
+  try {
+    // Temml marks display math with an inline style; the stylesheet does that instead (strict CSP).
+    return temml
+      .renderToString(source, { displayMode, throwOnError: true, xml: false })
+      .replace(/ style="display:block math;"/g, '');
+  } catch (e) {
+    throw new Error(`${file}: cannot typeset $${source}$: ${(e as Error).message}`);
+  }
+}
+
+/** markdown-it with $…$ and $$…$$ math rules. */
+export function createMarkdown(file: string): Markdown {
+  const md = new MarkdownIt({ html: false, linkify: false, typographer: true });
+
+  md.inline.ruler.after('escape', 'math_inline', (state, silent) => {
+    const src = state.src;
+    const start = state.pos;
+    if (src[start] !== '$' || src[start + 1] === '$') return false;
+    // A closing $ not preceded by a space or a backslash.
+    let end = start + 1;
+    while (end < state.posMax) {
+      if (src[end] === '$' && src[end - 1] !== '\\') break;
+      end++;
+    }
+    if (end >= state.posMax || end === start + 1) return false;
+    const content = src.slice(start + 1, end);
+    if (/^\s|\s$/.test(content)) return false; // "$ 5 and $ 6" is money, not math
+    if (!silent) {
+      const token = state.push('math_inline', 'math', 0);
+      token.content = content;
+    }
+    state.pos = end + 1;
+    return true;
+  });
+
+  md.block.ruler.after('blockquote', 'math_block', (state, startLine, endLine, silent) => {
+    const first = state.src.slice(state.bMarks[startLine] + state.tShift[startLine], state.eMarks[startLine]);
+    if (!first.startsWith('$$')) return false;
+    let content = first.slice(2);
+    let line = startLine;
+    let closed = content.trimEnd().endsWith('$$');
+    if (closed) content = content.trimEnd().slice(0, -2);
+    while (!closed && ++line < endLine) {
+      const text = state.src.slice(state.bMarks[line] + state.tShift[line], state.eMarks[line]);
+      if (text.trimEnd().endsWith('$$')) {
+        content += `\n${text.trimEnd().slice(0, -2)}`;
+        closed = true;
+      } else content += `\n${text}`;
+    }
+    if (!closed) return false;
+    if (silent) return true;
+    const token = state.push('math_block', 'math', 0);
+    token.content = content.trim();
+    token.map = [startLine, line + 1];
+    state.line = line + 1;
+    return true;
+  });
+
+  md.renderer.rules.math_inline = (tokens, i) => tex(tokens[i].content, false, file);
+  md.renderer.rules.math_block = (tokens, i) => `<div class="math-display">${tex(tokens[i].content, true, file)}</div>\n`;
+  return md;
+}
+
+const escapeHtml = (s: string) =>
+  s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+
+/** Renders a lesson body (after the frontmatter). */
+export function renderLessonBody(body: string, ctx: RenderContext): RenderedLesson {
+  const md = createMarkdown(ctx.file);
+  const inline = (s: string) => md.renderInline(s.trim());
+  const lines = body.split(/\r?\n/);
+  const out: string[] = [];
+  const figures: string[] = [];
+  let questions = 0;
+  let prose: string[] = [];
+  const flush = () => {
+    if (prose.length) out.push(md.render(prose.join('\n')));
+    prose = [];
+  };
+
+  for (let i = 0; i < lines.length; i++) {
+    const m = /^:::\s*(figure|question)\s*(.*)$/.exec(lines[i]);
+    if (!m) {
+      prose.push(lines[i]);
+      continue;
+    }
+    flush();
+    const block: string[] = [];
+    let j = i + 1;
+    while (j < lines.length && lines[j].trim() !== ':::') block.push(lines[j++]);
+    if (j >= lines.length) throw new Error(`${ctx.file}:${i + 1}: "::: ${m[1]}" is never closed with ":::"`);
+    const where = `${ctx.file}:${i + 1}`;
+    if (m[1] === 'figure') {
+      const id = m[2].trim();
+      if (!/^[a-z][a-z0-9-]*$/.test(id)) throw new Error(`${where}: figure id "${id}" must be lowercase letters, digits and dashes`);
+      if (figures.includes(id)) throw new Error(`${where}: figure "${id}" appears twice`);
+      figures.push(id);
+      out.push(renderFigure(id, block, md, ctx, where));
+    } else {
+      questions++;
+      out.push(renderQuestion(questions, m[2].trim(), block, md, inline, where));
+    }
+    i = j;
+  }
+  flush();
+  return { html: out.join('\n'), figures, questions };
+}
+
+function renderFigure(id: string, block: string[], md: Markdown, ctx: RenderContext, where: string): string {
+  const sources: string[] = [];
+  const caption: string[] = [];
+  for (const line of block) {
+    const s = /^source:\s*(.+)$/.exec(line.trim());
+    if (s) sources.push(...s[1].split(',').map((x) => x.trim()).filter(Boolean));
+    else caption.push(line);
+  }
+  const listings = sources.map((ref) => {
+    const [module, name] = ref.split('.');
+    if (!module || !name) throw new Error(`${where}: source "${ref}" must be module.function`);
+    const { file, html } = coreSource(ctx.root, module, name, where);
+    return (
+      `<details class="source-view"><summary>Read the code: <code>${escapeHtml(name)}</code> ` +
+      `<span class="source-file">${escapeHtml(file)}</span></summary>` +
+      `<pre><code class="hljs language-typescript">${html}</code></pre></details>`
+    );
+  });
+  const cap = caption.join('\n').trim();
+  return (
+    `<figure class="lesson-figure" id="figure-${id}" data-figure="${id}">\n` +
+    `<div class="figure-body"><div class="figure-stage" data-stage><p class="figure-placeholder">` +
+    `The interactive figure starts here when JavaScript and WebGL2 are available.</p></div>` +
+    `<div class="figure-side" data-side></div></div>\n` +
+    (cap ? `<figcaption>${md.renderInline(cap)}</figcaption>\n` : '') +
+    listings.join('\n') +
+    `</figure>\n`
+  );
+}
+
+function renderQuestion(
+  n: number,
+  header: string,
+  block: string[],
+  md: Markdown,
+  inline: (s: string) => string,
+  where: string,
+): string {
+  const id = `q${n}`;
+  const prompt: string[] = [];
+  const explanation: string[] = [];
+  const choices: { text: string; correct: boolean; feedback: string }[] = [];
+  for (const line of block) {
+    const c = /^\s*-\s*\[( |x)\]\s*(.*?)(?:\s*::\s*(.*))?$/.exec(line);
+    if (c) choices.push({ correct: c[1] === 'x', text: c[2], feedback: c[3] ?? '' });
+    else if (/^\s*>/.test(line)) explanation.push(line.replace(/^\s*>\s?/, ''));
+    else prompt.push(line);
+  }
+  const promptHtml = md.render(prompt.join('\n').trim());
+  const explain = explanation.length ? md.render(explanation.join('\n')) : '';
+  const kind = header.split(/\s+/)[0];
+  const title = `<h3 class="question-title">Predict, then check</h3>`;
+
+  if (kind === 'choice') {
+    if (choices.length < 2) throw new Error(`${where}: a choice question needs at least two "- [ ]" options`);
+    if (!choices.some((c) => c.correct)) throw new Error(`${where}: a choice question needs one "- [x]" option`);
+    const right = choices.filter((c) => c.correct).map((c) => inline(c.text));
+    const options = choices
+      .map(
+        (c, k) =>
+          `<div class="choice"><input type="radio" name="${id}" id="${id}-${k}" value="${k}" data-correct="${c.correct}">` +
+          `<label for="${id}-${k}">${inline(c.text)}</label></div>`,
+      )
+      .join('');
+    const feedback = choices
+      .map((c, k) => `<div class="feedback" data-feedback="${k}" hidden>${c.feedback ? inline(c.feedback) : ''}</div>`)
+      .join('');
+    return (
+      `<section class="question" data-kind="choice" id="${id}">${title}` +
+      `<fieldset><legend id="${id}-prompt">${promptHtml}</legend>${options}</fieldset>` +
+      `<div class="question-actions"><button type="button" class="question-check" hidden>Check</button>` +
+      `<p class="question-result" role="status" aria-live="polite"></p></div>${feedback}` +
+      `<details class="question-reveal"><summary>Reveal the answer</summary><p>Answer: ${right.join(' ')}</p>${explain}</details>` +
+      `</section>\n`
+    );
+  }
+  if (kind === 'numeric') {
+    const m = /^numeric\s+(\S+)\s*(?:±|\+-)\s*(\S+)\s*(.*)$/.exec(header);
+    const answer = m ? Number(m[1]) : NaN;
+    const tol = m ? Number(m[2]) : NaN;
+    if (!Number.isFinite(answer) || !(tol >= 0)) throw new Error(`${where}: write "::: question numeric <answer> ± <tolerance> [unit]"`);
+    const unit = m![3].trim();
+    return (
+      `<section class="question" data-kind="numeric" id="${id}" data-answer="${answer}" data-tolerance="${tol}">${title}` +
+      `<div class="question-prompt" id="${id}-prompt">${promptHtml}</div>` +
+      `<div class="numeric-answer"><label for="${id}-input">Your answer${unit ? ` (${escapeHtml(unit)})` : ''}</label>` +
+      `<input type="text" inputmode="decimal" autocomplete="off" id="${id}-input" aria-describedby="${id}-prompt"></div>` +
+      `<div class="question-actions"><button type="button" class="question-check" hidden>Check</button>` +
+      `<p class="question-result" role="status" aria-live="polite"></p></div>` +
+      `<details class="question-reveal"><summary>Reveal the answer</summary><p>Answer: ${answer}${unit ? ` ${escapeHtml(unit)}` : ''}` +
+      ` (within ${tol})</p>${explain}</details>` +
+      `</section>\n`
+    );
+  }
+  throw new Error(`${where}: unknown question kind "${kind}" (choice or numeric)`);
+}

@@ -1,0 +1,48 @@
+/**
+ * Text labels over a canvas (point names, axis names): HTML spans in an
+ * overlay, positioned through the CSSOM (allowed by the strict CSP), never
+ * drawn into the WebGL canvas. aria-hidden: the figure's description and
+ * readouts carry the same information for screen readers.
+ */
+export class Labels {
+  private readonly layer: HTMLElement;
+  private readonly spans: HTMLSpanElement[] = [];
+  private used = 0;
+
+  constructor(host: HTMLElement) {
+    this.layer = document.createElement('div');
+    this.layer.className = 'figure-labels';
+    this.layer.setAttribute('aria-hidden', 'true');
+    host.appendChild(this.layer);
+  }
+
+  /** Call before placing this frame's labels. */
+  begin(): void {
+    this.used = 0;
+  }
+
+  /** A label at CSS pixel (x, y) from the canvas top left. */
+  add(text: string, x: number, y: number, className = ''): void {
+    let span = this.spans[this.used];
+    if (!span) {
+      span = document.createElement('span');
+      this.spans.push(span);
+      this.layer.appendChild(span);
+    }
+    if (span.textContent !== text) span.textContent = text;
+    const cls = `figure-label ${className}`.trim();
+    if (span.className !== cls) span.className = cls;
+    span.style.transform = `translate(${Math.round(x)}px, ${Math.round(y)}px)`;
+    span.hidden = false;
+    this.used++;
+  }
+
+  /** Hides the labels not placed since begin(). */
+  end(): void {
+    for (let i = this.used; i < this.spans.length; i++) this.spans[i].hidden = true;
+  }
+
+  dispose(): void {
+    this.layer.remove();
+  }
+}

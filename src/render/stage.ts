@@ -1,0 +1,224 @@
+/**
+ * The stage owns one canvas and its WebGL2 renderer: size and pixel ratio,
+ * render on demand, context loss and restore, disposal, and the test readback.
+ * Scenes draw; they never touch these concerns.
+ */
+import { WebGLRenderer } from 'three';
+import { cancelRender, clock, requestRender } from './loop';
+
+/** What a lesson's visualizer implements. */
+export interface Scene<P> {
+  /** Parameters changed: rebuild what depends on them (no render here). */
+  update(params: Readonly<P>): void;
+  /** Draw one frame; may use several viewports. */
+  render(renderer: WebGLRenderer, width: number, height: number): void;
+  /** Optional own animation while the clock plays; return true when something moved. */
+  frame?(dt: number): boolean;
+  /** Free every GPU resource and listener the scene created. */
+  dispose(): void;
+}
+
+export interface SceneContext<P> {
+  stage: Stage;
+  params: Readonly<P>;
+  /** For edits made in the canvas (dragging a keyframe): validated like any other change. */
+  setParams(patch: Partial<P>): void;
+}
+
+export type SceneFactory<P> = (ctx: SceneContext<P>) => Scene<P>;
+
+export class WebGL2Unavailable extends Error {
+  constructor() {
+    super('WebGL2 is not available in this browser.');
+  }
+}
+
+/** Device pixel ratio cap: beyond 2 the cost grows and nobody sees the difference. */
+const MAX_PIXEL_RATIO = 2;
+const TIMING_WINDOW = 120;
+
+export interface StageInfo {
+  memory: { geometries: number; textures: number };
+  render: { calls: number; triangles: number; lines: number; points: number };
+  programs: number;
+  frameMs: { median: number; count: number };
+  width: number;
+  height: number;
+  pixelRatio: number;
+  lost: boolean;
+}
+
+export interface Snapshot {
+  hash: string;
+  width: number;
+  height: number;
+  /** Fraction of pixels that differ from the corner pixel (the background). */
+  nonBackground: number;
+}
+
+type StageEventMap = HTMLElementEventMap & { webglcontextlost: WebGLContextEvent; webglcontextrestored: WebGLContextEvent };
+
+/** Counts shared by every stage of the page, for the tests' leak checks. */
+export const stageStats = { active: 0, mounted: 0, disposed: 0, leakedGeometries: 0, leakedTextures: 0 };
+
+export class Stage {
+  readonly canvas: HTMLCanvasElement;
+  readonly renderer: WebGLRenderer;
+  width = 1;
+  height = 1;
+  lost = false;
+  private scene: Scene<unknown> | null = null;
+  private readonly resizeObserver: ResizeObserver;
+  private readonly timings = new Float64Array(TIMING_WINDOW);
+  private timingCount = 0;
+  private readonly cleanups: (() => void)[] = [];
+  private disposed = false;
+  private unsubscribeTick: () => void;
+
+  /**
+   * @param host element the canvas fills (its CSS size decides the canvas size)
+   * @param label accessible name of the canvas
+   * @param onStatus shows or clears a notice about the figure (context lost, …)
+   * @throws WebGL2Unavailable when the browser gives no WebGL2 context
+   */
+  constructor(
+    readonly host: HTMLElement,
+    label: string,
+    private readonly onStatus: (message: string | null) => void,
+  ) {
+    const canvas = document.createElement('canvas');
+    canvas.setAttribute('role', 'img');
+    canvas.setAttribute('aria-label', label);
+    canvas.tabIndex = 0;
+    const gl = canvas.getContext('webgl2', { antialias: true, alpha: false, powerPreference: 'default' });
+    if (!gl) throw new WebGL2Unavailable();
+    this.canvas = canvas;
+    host.appendChild(canvas);
+    this.renderer = new WebGLRenderer({ canvas, context: gl, antialias: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
+    this.listen(canvas, 'webglcontextlost', (e) => {
+      // preventDefault tells the browser we will handle a restore.
+      e.preventDefault();
+      this.lost = true;
+      clock.pause();
+      this.onStatus('The graphics context was lost (the GPU was reset or is busy). The figure will come back by itself.');
+    });
+    this.listen(canvas, 'webglcontextrestored', () => {
+      this.lost = false;
+      this.onStatus(null);
+      this.invalidate();
+    });
+    this.resizeObserver = new ResizeObserver(() => this.resize());
+    this.resizeObserver.observe(host);
+    this.resize();
+    this.unsubscribeTick = clock.onTick((dt) => {
+      if (this.scene?.frame?.(dt)) this.invalidate();
+    });
+    stageStats.active++;
+    stageStats.mounted++;
+  }
+
+  /** Adds a listener removed automatically on dispose. */
+  listen<K extends keyof StageEventMap>(
+    target: HTMLElement | Window,
+    type: K,
+    handler: (e: StageEventMap[K]) => void,
+    options?: AddEventListenerOptions,
+  ): void {
+    target.addEventListener(type, handler as EventListener, options);
+    this.cleanups.push(() => target.removeEventListener(type, handler as EventListener, options));
+  }
+
+  setScene(scene: Scene<unknown>): void {
+    this.scene = scene;
+    this.invalidate();
+  }
+
+  /** Asks for a render in the next animation frame (coalesced). */
+  invalidate(): void {
+    if (!this.disposed) requestRender(this);
+  }
+
+  private resize(): void {
+    const w = Math.max(1, Math.round(this.host.clientWidth));
+    const h = Math.max(1, Math.round(this.host.clientHeight));
+    if (w === this.width && h === this.height) return;
+    this.width = w;
+    this.height = h;
+    this.renderer.setSize(w, h, false);
+    this.invalidate();
+  }
+
+  /** Renders one frame now. Called by the loop; the tests call it through the hook. */
+  renderNow(): void {
+    if (this.lost || this.disposed || !this.scene) return;
+    const t0 = performance.now();
+    this.scene.render(this.renderer, this.width, this.height);
+    this.timings[this.timingCount % TIMING_WINDOW] = performance.now() - t0;
+    this.timingCount++;
+  }
+
+  /** Renders, then reads the pixels back and hashes them (FNV-1a). */
+  snapshot(): Snapshot {
+    this.renderNow();
+    const gl = this.renderer.getContext();
+    const w = gl.drawingBufferWidth;
+    const h = gl.drawingBufferHeight;
+    const px = new Uint8Array(w * h * 4);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    let hash = 0x811c9dc5;
+    let differ = 0;
+    const r0 = px[0], g0 = px[1], b0 = px[2];
+    for (let i = 0; i < px.length; i += 4) {
+      hash = Math.imul(hash ^ px[i], 16777619);
+      hash = Math.imul(hash ^ px[i + 1], 16777619);
+      hash = Math.imul(hash ^ px[i + 2], 16777619);
+      if (px[i] !== r0 || px[i + 1] !== g0 || px[i + 2] !== b0) differ++;
+    }
+    return { hash: (hash >>> 0).toString(16), width: w, height: h, nonBackground: differ / (w * h) };
+  }
+
+  /** A still image of the figure (print stylesheet, home page pictures). */
+  toDataURL(): string {
+    this.renderNow();
+    return this.canvas.toDataURL('image/png');
+  }
+
+  info(): StageInfo {
+    const n = Math.min(this.timingCount, TIMING_WINDOW);
+    const sorted = Array.from(this.timings.subarray(0, n)).sort((a, b) => a - b);
+    const i = this.renderer.info;
+    return {
+      memory: { geometries: i.memory.geometries, textures: i.memory.textures },
+      render: { calls: i.render.calls, triangles: i.render.triangles, lines: i.render.lines, points: i.render.points },
+      programs: i.programs?.length ?? 0,
+      frameMs: { median: n ? sorted[n >> 1] : 0, count: this.timingCount },
+      width: this.width,
+      height: this.height,
+      pixelRatio: this.renderer.getPixelRatio(),
+      lost: this.lost,
+    };
+  }
+
+  /** Disposes the scene, checks that its GPU memory went back to zero, and frees the context. */
+  dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    cancelRender(this);
+    this.unsubscribeTick();
+    this.resizeObserver.disconnect();
+    this.scene?.dispose();
+    this.scene = null;
+    const mem = this.renderer.info.memory;
+    stageStats.leakedGeometries += mem.geometries;
+    stageStats.leakedTextures += mem.textures;
+    for (const c of this.cleanups.splice(0)) c();
+    this.renderer.dispose();
+    // Without this the browser keeps the context until garbage collection and
+    // warns "Too many active WebGL contexts" after a few remounts.
+    this.renderer.forceContextLoss();
+    this.canvas.remove();
+    stageStats.active--;
+    stageStats.disposed++;
+  }
+}

@@ -1,0 +1,171 @@
+/**
+ * Native, labelled controls built from the schema: range, select, checkbox,
+ * and a list of number fields for points. Each shows its value and unit in a
+ * live <output>. Text from anywhere is set with textContent, never as HTML.
+ */
+import { displayValue, stepDigits, type ParamSpec, type PointsParam } from './params';
+
+export interface Control {
+  element: HTMLElement;
+  /** Shows a value that came from elsewhere (URL, Reset, a drag, the clock). */
+  set(value: unknown): void;
+  /** Point lists only: hides the rows the current state does not use. */
+  setActive?(mask: readonly boolean[]): void;
+}
+
+let uid = 0;
+
+export function el<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  attrs: Record<string, string> = {},
+  text?: string,
+): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+/**
+ * @param onInput called with the raw new value while the user edits
+ */
+export function createControl(name: string, spec: ParamSpec, value: unknown, onInput: (v: unknown) => void): Control {
+  const id = `param-${name}-${++uid}`;
+  switch (spec.type) {
+    case 'range': {
+      const wrap = el('div', { class: 'control control-range' });
+      const label = el('label', { for: id }, spec.label);
+      const input = el('input', {
+        type: 'range',
+        id,
+        name,
+        class: 'param-control',
+        min: String(spec.min),
+        max: String(spec.max),
+        step: String(spec.step),
+        'data-param': name,
+      });
+      const out = el('output', { for: id, 'aria-hidden': 'true' });
+      const set = (v: unknown) => {
+        input.value = String(v);
+        out.textContent = displayValue(spec, v);
+        input.setAttribute('aria-valuetext', displayValue(spec, v));
+      };
+      set(value);
+      input.addEventListener('input', () => onInput(Number(input.value)));
+      wrap.append(label, input, out);
+      return { element: wrap, set };
+    }
+    case 'select': {
+      const wrap = el('div', { class: 'control control-select' });
+      const label = el('label', { for: id }, spec.label);
+      const select = el('select', { id, name, class: 'param-control', 'data-param': name });
+      for (const [v, text] of Object.entries(spec.options)) select.append(el('option', { value: v }, text));
+      const set = (v: unknown) => {
+        select.value = String(v);
+      };
+      set(value);
+      select.addEventListener('change', () => onInput(select.value));
+      wrap.append(label, select);
+      return { element: wrap, set };
+    }
+    case 'checkbox': {
+      const wrap = el('div', { class: 'control control-checkbox' });
+      const input = el('input', { type: 'checkbox', id, name, class: 'param-control', 'data-param': name });
+      const label = el('label', { for: id }, spec.label);
+      const set = (v: unknown) => {
+        input.checked = Boolean(v);
+      };
+      set(value);
+      input.addEventListener('change', () => onInput(input.checked));
+      wrap.append(input, label);
+      return { element: wrap, set };
+    }
+    case 'points':
+      return createPointsControl(name, spec, value as number[][], onInput, id);
+  }
+}
+
+/** A fieldset of number fields, one per coordinate of each point: the keyboard way to move keyframes. */
+function createPointsControl(
+  name: string,
+  spec: PointsParam,
+  value: number[][],
+  onInput: (v: unknown) => void,
+  id: string,
+): Control {
+  const wrap = el('fieldset', { class: 'control control-points' });
+  const legend = el('legend', {}, spec.label);
+  const grid = el('div', { class: 'points-grid' });
+  wrap.append(legend, grid);
+  let current = value.map((p) => [...p]);
+  let inputs: HTMLInputElement[][] = [];
+
+  const build = () => {
+    grid.replaceChildren();
+    inputs = current.map((p, i) => {
+      const row = el('div', { class: 'points-row', role: 'group', 'aria-label': `${spec.label}: point ${i + 1}` });
+      row.append(el('span', { class: 'points-index', 'aria-hidden': 'true' }, String(i + 1)));
+      grid.append(row);
+      return p.map((c, d) => {
+        const fid = `${id}-${i}-${d}`;
+        const label = el('label', { for: fid }, spec.axes[d]);
+        const input = el('input', {
+          type: 'number',
+          id: fid,
+          class: 'param-control',
+          'data-param': name,
+          'data-point': String(i),
+          'data-axis': String(d),
+          min: String(spec.min[d]),
+          max: String(spec.max[d]),
+          step: String(spec.step),
+          inputmode: 'decimal',
+        });
+        input.value = c.toFixed(stepDigits(spec.step));
+        input.addEventListener('input', () => {
+          const x = Number(input.value);
+          if (input.value === '' || !Number.isFinite(x)) return; // half-typed: wait for a number
+          const next = current.map((q) => [...q]);
+          next[i][d] = x;
+          onInput(next);
+        });
+        row.append(label, input);
+        return input;
+      });
+    });
+  };
+
+  const set = (v: unknown) => {
+    const next = (v as number[][]).map((p) => [...p]);
+    const sameShape = next.length === current.length;
+    current = next;
+    if (!sameShape || inputs.length === 0) {
+      build();
+      return;
+    }
+    next.forEach((p, i) =>
+      p.forEach((c, d) => {
+        const input = inputs[i][d];
+        const text = c.toFixed(stepDigits(spec.step));
+        // Do not rewrite the field being typed in unless its number changed.
+        if (document.activeElement !== input || Number(input.value) !== c) input.value = text;
+      }),
+    );
+  };
+  let activeMask: readonly boolean[] = [];
+  const applyMask = () => inputs.forEach((row, i) => ((row[0].parentElement as HTMLElement).hidden = activeMask[i] === false));
+  const setActive = (mask: readonly boolean[]) => {
+    activeMask = mask;
+    applyMask();
+  };
+  build();
+  return {
+    element: wrap,
+    set: (v) => {
+      set(v);
+      applyMask();
+    },
+    setActive,
+  };
+}

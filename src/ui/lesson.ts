@@ -1,0 +1,68 @@
+/**
+ * The lesson contract. A lesson's lesson.ts exports `defineLesson({...})`:
+ * its parameter schema, its figures (each a scene factory and the controls it
+ * shows) and its plots. The prose lives in lesson.md; each `::: figure id`
+ * placeholder there is filled with the figure of the same id.
+ */
+import type { SceneFactory } from '../render/stage';
+import type { ParamValues, Schema } from './params';
+
+export interface PlotSeries {
+  label: string;
+  /** CSS colour. */
+  color: string;
+  dash?: boolean;
+}
+
+export interface PlotData {
+  x: ArrayLike<number>;
+  /** One array per series, same length as x. */
+  y: ArrayLike<number>[];
+}
+
+/** A live plot of quantities against time or a parameter, synced with the scene. */
+export interface PlotDef<P> {
+  id: string;
+  title: string;
+  x: { label: string; unit?: string };
+  y: { label: string; unit?: string };
+  series: PlotSeries[];
+  /** Called whenever the parameters change. */
+  data(params: Readonly<P>): PlotData;
+  /** Where the cursor stands on the x axis (e.g. the current t). */
+  cursor?(params: Readonly<P>): number;
+  /** One sentence summarising what the plot shows now (part of its text alternative). */
+  summary?(params: Readonly<P>, data: PlotData): string;
+}
+
+export interface FigureDef<P> {
+  /** Accessible name of the canvas, also the embed iframe's title. */
+  title: string;
+  /** What the figure shows, for screen readers and when WebGL2 is missing. */
+  description: string;
+  /** Parameters whose controls sit under this figure (a parameter under several figures gets a synced control in each). */
+  controls: readonly (keyof P & string)[];
+  scene: SceneFactory<P>;
+  plots?: readonly PlotDef<P>[];
+  /** Rows of point-list controls in use now (false hides a row), e.g. attractors up to the degree. */
+  activeRows?(params: Readonly<P>): Partial<Record<keyof P & string, readonly boolean[]>>;
+  /** Live readouts shown beside the controls (e.g. "degrees of freedom: 2"). */
+  readouts?(params: Readonly<P>): { label: string; value: string; emphasis?: boolean }[];
+}
+
+export interface LessonDef<S extends Schema> {
+  /** The folder name, which is also the URL slug. */
+  id: string;
+  params: S;
+  /**
+   * The parameter that Play advances (a range), and how many seconds one
+   * sweep from min to max takes at time scale 1.
+   */
+  clock?: { param: keyof S & string; duration: number; loop?: boolean };
+  figures: Readonly<Record<string, FigureDef<ParamValues<S>>>>;
+}
+
+/** Identity at run time; gives the lesson file full type inference. */
+export function defineLesson<S extends Schema>(lesson: LessonDef<S>): LessonDef<S> {
+  return lesson;
+}

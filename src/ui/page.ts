@@ -1,0 +1,412 @@
+/**
+ * The lesson page: reads the state from the URL, mounts each figure's stage,
+ * scene, controls and plots into the placeholders the build wrote, keeps the
+ * URL in step, and exposes the test hook window.__lesson.
+ */
+import { clock, flushRenders } from '../render/loop';
+import { Stage, stageStats, WebGL2Unavailable, type Scene, type Snapshot, type StageInfo } from '../render/stage';
+import { createControl, el, type Control } from './controls';
+import { embedSnippet, isEmbed, postHeightToParent } from './embed';
+import type { FigureDef, LessonDef } from './lesson';
+import { createPlot, type LivePlot } from './plots';
+import { coerce, defaults, parseQuery, toQuery, type ParamValues, type Schema } from './params';
+import { enhanceQuestions } from './questions';
+
+/** How long the URL waits after the last change before it is rewritten. */
+const URL_DEBOUNCE_MS = 250;
+
+interface MountedFigure<P> {
+  id: string;
+  def: FigureDef<P>;
+  root: HTMLElement;
+  stageHost: HTMLElement;
+  stage: Stage | null;
+  scene: Scene<P> | null;
+  plots: LivePlot<P>[];
+  readouts: HTMLElement | null;
+  status: HTMLElement;
+}
+
+export interface LessonHook {
+  id: string;
+  readonly params: Record<string, unknown>;
+  schema: Schema;
+  figures: string[];
+  setParam(name: string, value: unknown): unknown;
+  ready: Promise<void>;
+  frame(): Promise<void>;
+  snapshot(): Record<string, Snapshot>;
+  info(): { figures: Record<string, StageInfo>; stats: typeof stageStats; playing: boolean; webgl2: boolean };
+  remount(): Promise<void>;
+}
+
+declare global {
+  interface Window {
+    __lesson?: LessonHook;
+  }
+}
+
+const nextFrame = () => new Promise<void>((r) => requestAnimationFrame(() => r()));
+
+export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
+  type P = ParamValues<S>;
+  const main = document.querySelector<HTMLElement>('main.lesson');
+  if (!main) throw new Error('mountLessonPage: the page has no <main class="lesson">');
+  const schema = lesson.params;
+  const embed = isEmbed(location.search);
+  const query = new URLSearchParams(location.search);
+  const { values: initial, notices } = parseQuery(schema, location.search);
+  const values = initial as P;
+  const noticeBox = main.querySelector<HTMLElement>('[data-notices]')!;
+  let webgl2 = true;
+
+  const notify = (message: string) => {
+    const item = el('p', { class: 'notice' });
+    item.append(el('span', {}, message));
+    const close = el('button', { type: 'button', class: 'notice-close', 'aria-label': 'Dismiss this notice' }, '×');
+    close.addEventListener('click', () => item.remove());
+    item.append(close);
+    noticeBox.append(item);
+    while (noticeBox.childElementCount > 6) noticeBox.firstElementChild?.remove();
+  };
+
+  // Which figures this page shows: all of them, or in embed mode the one asked for.
+  const placeholders = [...main.querySelectorAll<HTMLElement>('figure[data-figure]')];
+  for (const p of placeholders) {
+    if (!lesson.figures[p.dataset.figure!]) console.error(`Lesson ${lesson.id}: lesson.md has figure "${p.dataset.figure}" but lesson.ts does not define it.`);
+  }
+  for (const id of Object.keys(lesson.figures)) {
+    if (!placeholders.some((p) => p.dataset.figure === id)) console.error(`Lesson ${lesson.id}: figure "${id}" has no "::: figure ${id}" in lesson.md.`);
+  }
+  let shown = placeholders.filter((p) => lesson.figures[p.dataset.figure!]);
+  if (embed) {
+    const wanted = query.get('figure');
+    const match = shown.find((p) => p.dataset.figure === wanted);
+    if (wanted !== null && !match) notify(`There is no figure ${JSON.stringify(wanted.slice(0, 40))} in this lesson; showing the first one.`);
+    shown = [match ?? shown[0]].filter(Boolean);
+    document.documentElement.classList.add('embed');
+    for (const p of placeholders) if (!shown.includes(p)) p.remove();
+    // Only the figure stays: move it and the notices out of the article.
+    const article = main.querySelector('article');
+    main.replaceChildren(noticeBox, ...shown);
+    article?.remove();
+  }
+
+  // Controls: a parameter listed by several figures gets one control in each, kept in step.
+  const controls = new Map<string, Control[]>();
+  const figures: MountedFigure<P>[] = [];
+  for (const root of shown) {
+    const id = root.dataset.figure!;
+    const def = lesson.figures[id];
+    const stageHost = root.querySelector<HTMLElement>('[data-stage]')!;
+    const side = root.querySelector<HTMLElement>('[data-side]')!;
+    const status = el('p', { class: 'figure-status', role: 'status', 'aria-live': 'polite' });
+    stageHost.after(status);
+    const panel = el('div', { class: 'controls', role: 'group', 'aria-label': `Controls: ${def.title}` });
+    if (lesson.clock && def.controls.includes(lesson.clock.param)) panel.append(transport(lesson.clock.param));
+    for (const name of def.controls) {
+      const spec = schema[name];
+      if (!spec) {
+        console.error(`Lesson ${lesson.id}: figure "${id}" lists unknown parameter "${name}".`);
+        continue;
+      }
+      const c = createControl(name, spec, values[name], (v) => setParam(name, v, 'control'));
+      controls.set(name, [...(controls.get(name) ?? []), c]);
+      panel.append(c.element);
+    }
+    panel.append(toolbar(def, id));
+    side.append(panel);
+    let readouts: HTMLElement | null = null;
+    if (def.readouts) {
+      readouts = el('dl', { class: 'readouts', 'aria-live': 'polite' });
+      side.prepend(readouts);
+    }
+    figures.push({ id, def, root, stageHost, stage: null, scene: null, plots: [], readouts, status });
+  }
+
+  function transport(param: string): HTMLElement {
+    const bar = el('div', { class: 'transport', role: 'group', 'aria-label': 'Playback' });
+    const play = el('button', { type: 'button', class: 'transport-play', 'aria-pressed': 'false' }, 'Play');
+    const step = el('button', { type: 'button' }, 'Step');
+    const rewind = el('button', { type: 'button' }, 'Rewind');
+    const speedId = `speed-${param}`;
+    const speedWrap = el('div', { class: 'control control-range transport-speed' });
+    const speed = el('input', { type: 'range', id: speedId, min: '0.1', max: '3', step: '0.1', value: String(clock.timeScale) });
+    const speedOut = el('output', { for: speedId, 'aria-hidden': 'true' });
+    const sync = () => {
+      play.textContent = clock.playing ? 'Pause' : 'Play';
+      play.setAttribute('aria-pressed', String(clock.playing));
+      speed.value = String(clock.timeScale);
+      speedOut.textContent = `${clock.timeScale.toFixed(1)}×`;
+      speed.setAttribute('aria-valuetext', `${clock.timeScale.toFixed(1)} times`);
+    };
+    clock.changed.add(sync);
+    sync();
+    play.addEventListener('click', () => (clock.playing ? clock.pause() : clock.play()));
+    step.addEventListener('click', () => {
+      clock.pause();
+      clock.step();
+    });
+    rewind.addEventListener('click', () => {
+      const spec = schema[param];
+      if (spec.type === 'range') setParam(param, spec.min, 'control');
+    });
+    speed.addEventListener('input', () => clock.setTimeScale(Number(speed.value)));
+    speedWrap.append(el('label', { for: speedId }, 'Speed'), speed, speedOut);
+    bar.append(play, step, rewind, speedWrap);
+    return bar;
+  }
+
+  function toolbar(def: FigureDef<P>, id: string): HTMLElement {
+    const bar = el('div', { class: 'figure-toolbar' });
+    const reset = el('button', { type: 'button' }, 'Reset');
+    reset.addEventListener('click', () => {
+      const d = defaults(schema) as Record<string, unknown>;
+      for (const k of Object.keys(schema)) setParam(k, d[k], 'reset');
+    });
+    bar.append(reset);
+    const copyStatus = el('span', { class: 'copy-status', role: 'status', 'aria-live': 'polite' });
+    const link = el('button', { type: 'button' }, 'Copy link');
+    link.addEventListener('click', () => copyText(currentUrl(false, id), copyStatus, 'Link copied.'));
+    bar.append(link);
+    if (embed) {
+      const open = el('a', { href: currentUrl(false, id), target: '_blank', rel: 'noopener' }, 'Open the lesson');
+      open.addEventListener('focus', () => open.setAttribute('href', currentUrl(false, id)));
+      open.addEventListener('mouseenter', () => open.setAttribute('href', currentUrl(false, id)));
+      bar.append(open);
+    } else {
+      const embedButton = el('button', { type: 'button', 'aria-expanded': 'false' }, 'Embed');
+      const box = el('div', { class: 'embed-box', hidden: '' });
+      const areaId = `embed-code-${id}`;
+      const area = el('textarea', { id: areaId, readonly: '', rows: '4', spellcheck: 'false' });
+      const copy = el('button', { type: 'button' }, 'Copy the code');
+      box.append(el('label', { for: areaId }, `Paste this into a course page to embed “${def.title}”:`), area, copy);
+      embedButton.addEventListener('click', () => {
+        const open = box.hidden;
+        box.hidden = !open;
+        embedButton.setAttribute('aria-expanded', String(open));
+        const fig = figures.find((f) => f.id === id);
+        area.value = embedSnippet(def.title, currentUrl(true, id), (fig?.root.getBoundingClientRect().height ?? 480) + 40);
+        if (open) area.select();
+      });
+      copy.addEventListener('click', () => copyText(area.value, copyStatus, 'Embed code copied.'));
+      bar.append(embedButton, box);
+    }
+    bar.append(copyStatus);
+    return bar;
+  }
+
+  function currentUrl(asEmbed: boolean, figure: string): string {
+    const extra: Record<string, string> = asEmbed ? { embed: '1', figure } : {};
+    const q = toQuery(schema, values, extra);
+    const url = new URL(location.href);
+    url.search = q;
+    url.hash = asEmbed ? '' : `figure-${figure}`;
+    return url.toString();
+  }
+
+  async function copyText(text: string, status: HTMLElement, done: string) {
+    try {
+      await navigator.clipboard.writeText(text);
+      status.textContent = done;
+    } catch {
+      // No clipboard permission (an iframe, plain http): show the text to copy by hand.
+      status.textContent = `Copy this: ${text}`;
+    }
+  }
+
+  // URL state, debounced so dragging a slider does not flood the history API.
+  let urlTimer = 0;
+  const writeUrl = () => {
+    const extra: Record<string, string> = {};
+    for (const k of ['embed', 'figure']) {
+      const v = query.get(k);
+      if (v !== null) extra[k] = v;
+    }
+    const q = toQuery(schema, values, extra);
+    const url = `${location.pathname}${q ? `?${q}` : ''}${location.hash}`;
+    if (url !== `${location.pathname}${location.search}${location.hash}`) history.replaceState(history.state, '', url);
+  };
+  const scheduleUrl = () => {
+    clearTimeout(urlTimer);
+    urlTimer = window.setTimeout(writeUrl, URL_DEBOUNCE_MS);
+  };
+
+  /** The one way any value changes: validated, shown, rendered, written to the URL. */
+  function setParam(name: string, raw: unknown, source: 'control' | 'hook' | 'scene' | 'reset' | 'clock'): unknown {
+    const spec = schema[name];
+    if (!spec) {
+      notify(`There is no setting called ${JSON.stringify(String(name).slice(0, 40))}.`);
+      return undefined;
+    }
+    const { value, notice } = coerce(name, spec, raw);
+    if (notice && source !== 'control') notify(notice);
+    (values as Record<string, unknown>)[name] = value;
+    // A control shows its own edit already; a clamped or snapped edit is shown back.
+    for (const c of controls.get(name) ?? []) c.set(value);
+    refresh(name === lesson.clock?.param);
+    scheduleUrl();
+    return value;
+  }
+
+  function refresh(onlyClock: boolean) {
+    for (const f of figures) {
+      f.scene?.update(values);
+      f.stage?.invalidate();
+      for (const p of f.plots) p.update(values, !onlyClock);
+      if (f.readouts && f.def.readouts) writeReadouts(f.readouts, f.def.readouts(values));
+    }
+    showActiveRows();
+  }
+
+  /** Hides the rows of point lists that the current state does not use (e.g. attractors above the degree). */
+  function showActiveRows() {
+    for (const f of figures) {
+      const rows = f.def.activeRows?.(values);
+      if (!rows) continue;
+      for (const [name, mask] of Object.entries(rows)) for (const c of controls.get(name) ?? []) c.setActive?.(mask as boolean[]);
+    }
+  }
+
+  function writeReadouts(dl: HTMLElement, items: { label: string; value: string; emphasis?: boolean }[]) {
+    const nodes: HTMLElement[] = [];
+    for (const it of items) {
+      const wrap = el('div', { class: it.emphasis ? 'readout emphasis' : 'readout' });
+      wrap.append(el('dt', {}, it.label), el('dd', {}, it.value));
+      nodes.push(wrap);
+    }
+    dl.replaceChildren(...nodes);
+  }
+
+  // The clock parameter advances while playing.
+  if (lesson.clock) {
+    const { param, duration, loop = true } = lesson.clock;
+    const spec = schema[param];
+    if (spec?.type !== 'range') throw new Error(`Lesson ${lesson.id}: clock parameter "${param}" must be a range.`);
+    clock.onTick((dt) => {
+      let v = (values[param] as number) + (dt * (spec.max - spec.min)) / duration;
+      if (v > spec.max) {
+        if (loop) v = spec.min + ((v - spec.min) % (spec.max - spec.min));
+        else {
+          v = spec.max;
+          clock.pause();
+        }
+      }
+      (values as Record<string, unknown>)[param] = v;
+      for (const c of controls.get(param) ?? []) c.set(Number(v.toFixed(6)));
+      refresh(true);
+      scheduleUrl();
+    });
+  }
+
+  function mountFigure(f: MountedFigure<P>) {
+    f.stageHost.querySelector('.figure-placeholder')?.remove();
+    try {
+      f.stage = new Stage(f.stageHost, `${f.def.title}. ${f.def.description}`, (m) => {
+        f.status.textContent = m ?? '';
+        f.root.classList.toggle('figure-lost', m !== null);
+      });
+    } catch (e) {
+      if (!(e instanceof WebGL2Unavailable)) throw e;
+      webgl2 = false;
+      f.stageHost.replaceChildren(
+        el(
+          'p',
+          { class: 'figure-fallback' },
+          `This figure needs WebGL2, which this browser does not provide (or has turned off). ` +
+            `The text of the lesson is all here. What the figure shows: ${f.def.description}`,
+        ),
+      );
+      f.root.classList.add('figure-no-webgl');
+    }
+    if (f.stage) {
+      const stage = f.stage;
+      f.scene = f.def.scene({
+        stage,
+        params: values,
+        setParams: (patch) => {
+          for (const [k, v] of Object.entries(patch)) setParam(k, v, 'scene');
+        },
+      });
+      f.scene.update(values);
+      stage.setScene(f.scene as Scene<unknown>);
+    }
+    // Plots work without WebGL: they are 2D.
+    if (f.plots.length === 0 && f.def.plots) {
+      const side = f.root.querySelector<HTMLElement>('[data-side]')!;
+      const box = el('div', { class: 'plots' });
+      for (const def of f.def.plots) {
+        const p = createPlot<P>(def, values);
+        f.plots.push(p);
+        box.append(p.element);
+      }
+      side.append(box);
+    }
+    if (f.readouts && f.def.readouts) writeReadouts(f.readouts, f.def.readouts(values));
+  }
+
+  function unmountFigure(f: MountedFigure<P>) {
+    f.stage?.dispose();
+    f.stage = null;
+    f.scene = null;
+  }
+
+  for (const f of figures) mountFigure(f);
+  showActiveRows();
+  for (const n of notices) notify(n.message);
+  enhanceQuestions(main);
+  if (embed) postHeightToParent();
+
+  // Print: a still image of each figure replaces its canvas.
+  window.addEventListener('beforeprint', () => {
+    for (const f of figures) {
+      if (!f.stage) continue;
+      let img = f.root.querySelector<HTMLImageElement>('img.print-still');
+      if (!img) {
+        img = el('img', { class: 'print-still', alt: f.def.description });
+        f.stageHost.after(img);
+      }
+      img.src = f.stage.toDataURL();
+    }
+  });
+
+  // Start playing unless the reader prefers less motion or the URL pinned the time.
+  const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
+  if (lesson.clock && !reduced && !query.has(lesson.clock.param) && webgl2) clock.play();
+
+  const ready = nextFrame().then(() => {
+    flushRenders();
+  });
+
+  window.__lesson = {
+    id: lesson.id,
+    get params() {
+      return JSON.parse(JSON.stringify(values));
+    },
+    schema,
+    figures: figures.map((f) => f.id),
+    setParam: (name, value) => setParam(name, value, 'hook'),
+    ready,
+    async frame() {
+      for (const f of figures) f.stage?.renderNow();
+      await nextFrame();
+    },
+    snapshot() {
+      const out: Record<string, Snapshot> = {};
+      for (const f of figures) if (f.stage) out[f.id] = f.stage.snapshot();
+      return out;
+    },
+    info() {
+      const out: Record<string, StageInfo> = {};
+      for (const f of figures) if (f.stage) out[f.id] = f.stage.info();
+      return { figures: out, stats: { ...stageStats }, playing: clock.playing, webgl2 };
+    },
+    async remount() {
+      for (const f of figures) unmountFigure(f);
+      await nextFrame();
+      for (const f of figures) mountFigure(f);
+      await nextFrame();
+      flushRenders();
+    },
+  };
+}

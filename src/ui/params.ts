@@ -1,0 +1,274 @@
+/**
+ * The parameter schema: the single source of truth for a lesson's controls,
+ * URL state, validation, defaults, Reset, the embed snippet and the test hook.
+ * Nothing restates a range or a default anywhere else.
+ *
+ * Pure (no DOM): the validation is unit-tested in Node.
+ */
+
+export interface RangeParam {
+  type: 'range';
+  label: string;
+  min: number;
+  max: number;
+  step: number;
+  default: number;
+  /** Shown after the value, e.g. '°' or 's'. */
+  unit?: string;
+  /** Digits shown in the live output; derived from step when absent. */
+  digits?: number;
+}
+
+export interface SelectParam {
+  type: 'select';
+  label: string;
+  /** value → label, in display order. */
+  options: Readonly<Record<string, string>>;
+  default: string;
+}
+
+export interface CheckboxParam {
+  type: 'checkbox';
+  label: string;
+  default: boolean;
+}
+
+/**
+ * A list of points (keyframes, control points): `count` tuples of `dims`
+ * numbers, each coordinate clamped to [min[d], max[d]] and snapped to step.
+ * In the URL: `name=x,y;x,y;…`.
+ */
+export interface PointsParam {
+  type: 'points';
+  label: string;
+  /** Name of each coordinate, e.g. ['time', 'value'] or ['x', 'y']. */
+  axes: readonly string[];
+  min: readonly number[];
+  max: readonly number[];
+  step: number;
+  minCount: number;
+  maxCount: number;
+  default: readonly (readonly number[])[];
+  /** When set, coordinate `sortedAxis` must not decrease along the list (key times). */
+  sortedAxis?: number;
+}
+
+export type ParamSpec = RangeParam | SelectParam | CheckboxParam | PointsParam;
+export type Schema = Readonly<Record<string, ParamSpec>>;
+
+type ValueOf<S extends ParamSpec> = S extends RangeParam
+  ? number
+  : S extends SelectParam
+    ? string
+    : S extends CheckboxParam
+      ? boolean
+      : number[][];
+
+/** The values a schema describes, e.g. `{ t: number; method: string }`. */
+export type ParamValues<S extends Schema> = { [K in keyof S]: ValueOf<S[K]> };
+
+/** Keys the page itself owns in the query string; never lesson parameters. */
+export const RESERVED_KEYS: readonly string[] = ['embed', 'figure'];
+
+export interface Notice {
+  key: string;
+  message: string;
+}
+
+/** Decimal digits implied by a step (0.05 → 2, 1 → 0). */
+export function stepDigits(step: number): number {
+  if (!(step > 0) || !Number.isFinite(step)) return 0;
+  let d = 0;
+  while (d < 10 && Math.abs(Math.round(step * 10 ** d) - step * 10 ** d) > 1e-9) d++;
+  return d;
+}
+
+/** Clamps to [min, max] and snaps to min + k·step, rounding away the float noise. */
+export function snapToStep(x: number, min: number, max: number, step: number): number {
+  const clamped = Math.min(max, Math.max(min, x));
+  if (!(step > 0)) return clamped;
+  const k = Math.round((clamped - min) / step);
+  const snapped = Math.min(max, min + k * step);
+  return Number(snapped.toFixed(stepDigits(step) + 2));
+}
+
+export function defaults<S extends Schema>(schema: S): ParamValues<S> {
+  const out: Record<string, unknown> = {};
+  for (const [k, spec] of Object.entries(schema)) out[k] = cloneValue(spec, spec.default);
+  return out as ParamValues<S>;
+}
+
+function cloneValue(spec: ParamSpec, v: unknown): unknown {
+  return spec.type === 'points' ? (v as number[][]).map((p) => [...p]) : v;
+}
+
+/** Strict number parse: the whole string must be a finite decimal number. */
+export function parseNumber(raw: string): number | null {
+  const s = raw.trim();
+  if (!/^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(s)) return null;
+  const x = Number(s);
+  return Number.isFinite(x) ? x : null;
+}
+
+/** Shortens what the user typed before it is quoted back in a notice (text only, never HTML). */
+function quote(raw: string): string {
+  const s = raw.length > 40 ? `${raw.slice(0, 40)}…` : raw;
+  return JSON.stringify(s);
+}
+
+/**
+ * Validates one value for one parameter, from any source (URL text, a test
+ * hook, a drag). Returns the value actually used and a notice when it differs
+ * from what was asked.
+ */
+export function coerce(name: string, spec: ParamSpec, input: unknown): { value: unknown; notice?: string } {
+  const fallback = cloneValue(spec, spec.default);
+  switch (spec.type) {
+    case 'range': {
+      const x = typeof input === 'number' ? input : typeof input === 'string' ? parseNumber(input) : null;
+      if (x === null || !Number.isFinite(x)) {
+        return { value: fallback, notice: `${name}=${quote(String(input))} is not a number; using the default ${spec.default}.` };
+      }
+      const v = snapToStep(x, spec.min, spec.max, spec.step);
+      if (x < spec.min) return { value: v, notice: `${name}=${x} is below the minimum ${spec.min}; using ${v}.` };
+      if (x > spec.max) return { value: v, notice: `${name}=${x} is above the maximum ${spec.max}; using ${v}.` };
+      if (Math.abs(v - x) > 1e-9 * Math.max(1, Math.abs(x))) {
+        return { value: v, notice: `${name}=${x} is not a multiple of the step ${spec.step}; using ${v}.` };
+      }
+      return { value: v };
+    }
+    case 'select': {
+      const s = String(input);
+      if (typeof input === 'string' && Object.prototype.hasOwnProperty.call(spec.options, s)) return { value: s };
+      const allowed = Object.keys(spec.options).join(', ');
+      return { value: fallback, notice: `${name}=${quote(s)} is not one of ${allowed}; using ${spec.default}.` };
+    }
+    case 'checkbox': {
+      if (typeof input === 'boolean') return { value: input };
+      const s = String(input).toLowerCase();
+      if (s === '1' || s === 'true' || s === 'on') return { value: true };
+      if (s === '0' || s === 'false' || s === 'off') return { value: false };
+      return { value: fallback, notice: `${name}=${quote(String(input))} is not on/off (1 or 0); using ${spec.default ? 1 : 0}.` };
+    }
+    case 'points':
+      return coercePoints(name, spec, input, fallback as number[][]);
+  }
+}
+
+function coercePoints(name: string, spec: PointsParam, input: unknown, fallback: number[][]) {
+  let rows: unknown[][] | null = null;
+  if (typeof input === 'string') {
+    rows = input.split(';').map((p) => p.split(','));
+  } else if (Array.isArray(input)) {
+    rows = input.map((p) => (Array.isArray(p) ? p : [p]));
+  }
+  const dims = spec.axes.length;
+  if (!rows || rows.length < spec.minCount || rows.length > spec.maxCount || rows.some((r) => r.length !== dims)) {
+    return {
+      value: fallback,
+      notice: `${name} needs ${spec.minCount}–${spec.maxCount} points of ${dims} numbers (${spec.axes.join(', ')}); using the default points.`,
+    };
+  }
+  let changed = false;
+  const value = rows.map((r) =>
+    r.map((c, d) => {
+      const x = typeof c === 'number' ? c : parseNumber(String(c));
+      if (x === null || !Number.isFinite(x)) {
+        changed = true;
+        return spec.default[0]?.[d] ?? spec.min[d];
+      }
+      const v = snapToStep(x, spec.min[d], spec.max[d], spec.step);
+      if (Math.abs(v - x) > 1e-9 * Math.max(1, Math.abs(x))) changed = true;
+      return v;
+    }),
+  );
+  if (spec.sortedAxis !== undefined) {
+    const a = spec.sortedAxis;
+    for (let i = 1; i < value.length; i++) {
+      if (value[i][a] < value[i - 1][a]) {
+        value[i][a] = value[i - 1][a];
+        changed = true;
+      }
+    }
+  }
+  return changed
+    ? { value, notice: `${name}: some coordinates were out of range, off-step or out of order; they were adjusted.` }
+    : { value };
+}
+
+/** Serializes one value for the URL (the inverse of coerce on strings). */
+export function formatValue(spec: ParamSpec, value: unknown): string {
+  switch (spec.type) {
+    case 'range':
+      return String(Number((value as number).toFixed(stepDigits(spec.step))));
+    case 'select':
+      return String(value);
+    case 'checkbox':
+      return value ? '1' : '0';
+    case 'points':
+      return (value as number[][]).map((p) => p.map((c) => String(Number(c.toFixed(stepDigits(spec.step))))).join(',')).join(';');
+  }
+}
+
+/** Text for a control's live output: value and unit. */
+export function displayValue(spec: ParamSpec, value: unknown): string {
+  switch (spec.type) {
+    case 'range': {
+      const digits = spec.digits ?? stepDigits(spec.step);
+      return `${(value as number).toFixed(digits)}${spec.unit ?? ''}`;
+    }
+    case 'select':
+      return spec.options[value as string] ?? String(value);
+    case 'checkbox':
+      return value ? 'on' : 'off';
+    case 'points':
+      return `${(value as number[][]).length} points`;
+  }
+}
+
+export function equalValues(spec: ParamSpec, a: unknown, b: unknown): boolean {
+  return formatValue(spec, a) === formatValue(spec, b);
+}
+
+/**
+ * Reads lesson parameters from a query string. Unknown keys, repeated keys
+ * and invalid values are reported as notices; the result is always valid.
+ */
+export function parseQuery<S extends Schema>(schema: S, search: string): { values: ParamValues<S>; notices: Notice[] } {
+  const values = defaults(schema) as Record<string, unknown>;
+  const notices: Notice[] = [];
+  const seen = new Set<string>();
+  let query: URLSearchParams;
+  try {
+    query = new URLSearchParams(search);
+  } catch {
+    return { values: values as ParamValues<S>, notices: [{ key: '', message: 'The address could not be read; using the defaults.' }] };
+  }
+  for (const [key, raw] of query) {
+    if (RESERVED_KEYS.includes(key)) continue;
+    if (!Object.prototype.hasOwnProperty.call(schema, key)) {
+      notices.push({ key, message: `Ignored the unknown setting ${quote(key)}.` });
+      continue;
+    }
+    if (seen.has(key)) {
+      notices.push({ key, message: `${key} was given more than once; using the first value.` });
+      continue;
+    }
+    seen.add(key);
+    const { value, notice } = coerce(key, schema[key], raw);
+    values[key] = value;
+    if (notice) notices.push({ key, message: notice });
+  }
+  return { values: values as ParamValues<S>, notices };
+}
+
+/** The query string for a state: only values that differ from the defaults, in schema order. */
+export function toQuery<S extends Schema>(schema: S, values: ParamValues<S>, extra: Record<string, string> = {}): string {
+  const q = new URLSearchParams(extra);
+  for (const [key, spec] of Object.entries(schema)) {
+    const v = (values as Record<string, unknown>)[key];
+    if (!equalValues(spec, v, spec.default)) q.set(key, formatValue(spec, v));
+  }
+  // Commas and semicolons are legal in a query; keep point lists readable.
+  return q.toString().replace(/%2C/g, ',').replace(/%3B/g, ';');
+}

@@ -1,0 +1,121 @@
+/**
+ * Live plots drawn with uPlot, synced with the scene by a cursor line at the
+ * current value, each with a text alternative: a summary sentence and a
+ * table of sampled values.
+ */
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+import type { PlotData, PlotDef } from './lesson';
+import { el } from './controls';
+
+export interface LivePlot<P> {
+  element: HTMLElement;
+  /** dataChanged=false moves only the cursor (the clock ticking). */
+  update(params: Readonly<P>, dataChanged: boolean): void;
+  dispose(): void;
+}
+
+const TABLE_ROWS = 11;
+
+function fmt(x: number): string {
+  if (!Number.isFinite(x)) return '–';
+  const a = Math.abs(x);
+  return a !== 0 && (a < 1e-3 || a >= 1e5) ? x.toExponential(2) : x.toFixed(3);
+}
+
+export function createPlot<P>(def: PlotDef<P>, params: Readonly<P>): LivePlot<P> {
+  const figure = el('figure', { class: 'plot', 'data-plot': def.id });
+  const caption = el('figcaption', {}, def.title);
+  const chart = el('div', { class: 'plot-chart', role: 'img', 'aria-label': def.title });
+  const summary = el('p', { class: 'plot-summary' });
+  const details = el('details', { class: 'plot-table' });
+  details.append(el('summary', {}, 'Plot data as a table'));
+  const table = el('table');
+  details.append(table);
+  figure.append(caption, chart, summary, details);
+
+  let cursorX = def.cursor ? def.cursor(params) : NaN;
+  let data: PlotData = def.data(params);
+  const axisLabel = (a: { label: string; unit?: string }) => (a.unit ? `${a.label} (${a.unit})` : a.label);
+
+  const cursorPlugin: uPlot.Plugin = {
+    hooks: {
+      draw: (u) => {
+        if (!Number.isFinite(cursorX)) return;
+        const x = Math.round(u.valToPos(cursorX, 'x', true));
+        const ctx = u.ctx;
+        ctx.save();
+        ctx.strokeStyle = '#23211d';
+        ctx.lineWidth = 1.5 * devicePixelRatio;
+        ctx.setLineDash([4 * devicePixelRatio, 3 * devicePixelRatio]);
+        ctx.beginPath();
+        ctx.moveTo(x, u.bbox.top);
+        ctx.lineTo(x, u.bbox.top + u.bbox.height);
+        ctx.stroke();
+        ctx.restore();
+      },
+    },
+  };
+
+  const opts: uPlot.Options = {
+    width: 320,
+    height: 180,
+    legend: { show: true },
+    cursor: { drag: { x: false, y: false } },
+    scales: { x: { time: false } },
+    axes: [
+      { label: axisLabel(def.x), stroke: '#3b3932', grid: { stroke: '#e5e3dd' } },
+      { label: axisLabel(def.y), stroke: '#3b3932', grid: { stroke: '#e5e3dd' } },
+    ],
+    series: [
+      { label: def.x.label },
+      ...def.series.map((s) => ({ label: s.label, stroke: s.color, width: 2, dash: s.dash ? [6, 4] : undefined })),
+    ],
+    plugins: [cursorPlugin],
+  };
+  const toAligned = (d: PlotData): uPlot.AlignedData => [Array.from(d.x), ...d.y.map((y) => Array.from(y))];
+  const plot = new uPlot(opts, toAligned(data), chart);
+
+  const resize = new ResizeObserver(() => {
+    const w = Math.max(200, Math.floor(chart.clientWidth));
+    if (w !== plot.width) plot.setSize({ width: w, height: 180 });
+  });
+  resize.observe(chart);
+
+  const writeText = () => {
+    summary.textContent = def.summary ? def.summary(params, data) : '';
+    const head = el('tr');
+    head.append(el('th', { scope: 'col' }, axisLabel(def.x)));
+    for (const s of def.series) head.append(el('th', { scope: 'col' }, s.label));
+    const rows: HTMLElement[] = [head];
+    const n = data.x.length;
+    for (let r = 0; r < Math.min(TABLE_ROWS, n); r++) {
+      const i = n <= TABLE_ROWS ? r : Math.round((r * (n - 1)) / (TABLE_ROWS - 1));
+      const tr = el('tr');
+      tr.append(el('th', { scope: 'row' }, fmt(data.x[i])));
+      for (const y of data.y) tr.append(el('td', {}, fmt(y[i])));
+      rows.push(tr);
+    }
+    table.replaceChildren(...rows);
+  };
+  writeText();
+
+  return {
+    element: figure,
+    update(p, dataChanged) {
+      params = p;
+      if (def.cursor) cursorX = def.cursor(p);
+      if (dataChanged) {
+        data = def.data(p);
+        plot.setData(toAligned(data));
+        writeText();
+      } else {
+        plot.redraw(false, false);
+      }
+    },
+    dispose() {
+      resize.disconnect();
+      plot.destroy();
+    },
+  };
+}

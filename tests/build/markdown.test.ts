@@ -1,0 +1,93 @@
+import { fileURLToPath } from 'node:url';
+import { describe, expect, it } from 'vitest';
+import { renderLessonBody } from '../../src/build/markdown';
+import { discoverLessons, lessonPage, parseFrontmatter } from '../../src/build/pages';
+import { extractExport } from '../../src/build/source';
+
+const root = fileURLToPath(new URL('../..', import.meta.url));
+const ctx = { root, file: 'test.md' };
+
+describe('lesson prose', () => {
+  it('typesets math to MathML with no inline styles', () => {
+    const { html } = renderLessonBody('Inline $s = \\frac{t - t_0}{t_1 - t_0}$ and\n\n$$B^2(t) = (1-t)^2 v_0$$\n', ctx);
+    expect(html).toContain('<math');
+    expect(html).toContain('display="block"');
+    expect(html).not.toMatch(/\sstyle="/);
+    expect(html).not.toContain('$');
+  });
+  it('leaves money-like dollars alone', () => {
+    expect(renderLessonBody('it costs $ 5 and $ 6', ctx).html).not.toContain('<math');
+  });
+  it('reports a TeX error with the file name', () => {
+    expect(() => renderLessonBody('$\\frac{1}{$', ctx)).toThrow(/test\.md/);
+  });
+  it('escapes HTML in the prose (lessons are text, not markup)', () => {
+    expect(renderLessonBody('<script>alert(1)</script>', ctx).html).not.toContain('<script>');
+  });
+  it('renders figures with placeholders and source listings', () => {
+    const { html, figures } = renderLessonBody('::: figure curve\nThe caption.\nsource: interpolation.lerp\n:::\n', ctx);
+    expect(figures).toEqual(['curve']);
+    expect(html).toContain('data-figure="curve"');
+    expect(html).toContain('The caption.');
+    expect(html).toContain('class="hljs language-typescript"');
+    expect(html).toContain('hljs-keyword');
+    expect(html).not.toMatch(/\sstyle="/);
+  });
+  it('renders choice and numeric questions that reveal without JavaScript', () => {
+    const md = [
+      '::: question choice',
+      'Which?',
+      '- [ ] no :: because',
+      '- [x] yes',
+      '> Explained.',
+      ':::',
+      '::: question numeric 0.5 ± 0.01 s',
+      'How long?',
+      ':::',
+    ].join('\n');
+    const { html, questions } = renderLessonBody(md, ctx);
+    expect(questions).toBe(2);
+    expect(html).toContain('data-correct="true"');
+    expect(html).toContain('data-answer="0.5" data-tolerance="0.01"');
+    expect(html.match(/<details class="question-reveal">/g)).toHaveLength(2);
+    expect(html).toContain('Explained.');
+  });
+  it('rejects malformed directives with the line number', () => {
+    expect(() => renderLessonBody('::: figure x\nno end', ctx)).toThrow(/test\.md:1.*never closed/);
+    expect(() => renderLessonBody('::: question choice\nQ\n- [ ] a\n- [ ] b\n:::', ctx)).toThrow(/needs one "- \[x\]"/);
+    expect(() => renderLessonBody('::: question numeric abc\nQ\n:::', ctx)).toThrow(/numeric <answer>/);
+    expect(() => renderLessonBody('::: figure Bad_Id\n:::', ctx)).toThrow(/lowercase/);
+    expect(() => renderLessonBody('::: figure a\nsource: interpolation.nope\n:::', ctx)).toThrow(/has no "export function nope"/);
+  });
+});
+
+describe('source extraction', () => {
+  const src = `/** Doc of f. */\nexport function f(a: { x: number }): number {\n  const s = '}';\n  // }\n  return a.x;\n}\n\nexport function g() {}\n`;
+  it('cuts a function with its JSDoc, braces in strings and comments skipped', () => {
+    expect(extractExport(src, 'f')).toBe(`/** Doc of f. */\nexport function f(a: { x: number }): number {\n  const s = '}';\n  // }\n  return a.x;\n}`);
+    expect(extractExport(src, 'g')).toBe('export function g() {}');
+    expect(extractExport(src, 'h')).toBeNull();
+  });
+});
+
+describe('lesson discovery', () => {
+  it('finds every lesson folder with its frontmatter, in order', () => {
+    const lessons = discoverLessons(root);
+    expect(lessons.length).toBeGreaterThan(0);
+    expect(lessons[0].slug).toBe('interpolation');
+    const orders = lessons.map((l) => l.order);
+    expect([...orders].sort((a, b) => a - b)).toEqual(orders);
+  });
+  it('reads frontmatter and rejects a file without it', () => {
+    expect(parseFrontmatter('---\ntitle: A\norder: 2\n---\nbody', 'x').data).toEqual({ title: 'A', order: '2' });
+    expect(() => parseFrontmatter('no frontmatter', 'x.md')).toThrow(/x\.md/);
+  });
+  it('builds a page whose prose and math are in the HTML, with prev/next links', () => {
+    const lessons = discoverLessons(root);
+    const { html } = lessonPage(lessons[0], lessons, root);
+    expect(html).toContain('<h1>Interpolation</h1>');
+    expect(html).toContain('<math');
+    expect(html).toContain('Content-Security-Policy');
+    if (lessons.length > 1) expect(html).toContain(`href="../${lessons[1].slug}/"`);
+  });
+});

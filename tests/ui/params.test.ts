@@ -1,0 +1,147 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import {
+  coerce,
+  defaults,
+  formatValue,
+  parseNumber,
+  parseQuery,
+  snapToStep,
+  stepDigits,
+  toQuery,
+  type Schema,
+} from '../../src/ui/params';
+import { FC_PARAMS, SEED } from '../helpers/tolerance';
+
+const schema = {
+  t: { type: 'range', label: 't', min: 0, max: 1, step: 0.05, default: 0.25 },
+  n: { type: 'range', label: 'n', min: 1, max: 6, step: 1, default: 3 },
+  method: { type: 'select', label: 'method', options: { lerp: 'lerp', slerp: 'slerp' }, default: 'slerp' },
+  on: { type: 'checkbox', label: 'on', default: false },
+  keys: {
+    type: 'points',
+    label: 'keys',
+    axes: ['time', 'value'],
+    min: [0, -1],
+    max: [1, 1],
+    step: 0.01,
+    minCount: 2,
+    maxCount: 4,
+    sortedAxis: 0,
+    default: [
+      [0, 0],
+      [1, 1],
+    ],
+  },
+} as const satisfies Schema;
+
+describe('parseNumber', () => {
+  it('accepts plain decimals and rejects everything else', () => {
+    expect(parseNumber('0.5')).toBe(0.5);
+    expect(parseNumber('-2')).toBe(-2);
+    expect(parseNumber('1e3')).toBe(1000);
+    expect(parseNumber(' .5 ')).toBe(0.5);
+    for (const bad of ['', 'NaN', 'Infinity', '-Infinity', '0x10', '1,5', '1e999', 'abc', '1 2', '<b>1</b>']) {
+      expect(parseNumber(bad), bad).toBeNull();
+    }
+  });
+});
+
+describe('snapToStep and stepDigits', () => {
+  it('clamps and snaps without float noise', () => {
+    expect(snapToStep(0.333, 0, 1, 0.05)).toBe(0.35);
+    expect(snapToStep(7, 1, 6, 1)).toBe(6);
+    expect(snapToStep(-3, 0, 1, 0.1)).toBe(0);
+    expect(snapToStep(0.3, 0, 1, 0.1)).toBe(0.3);
+    expect(stepDigits(0.05)).toBe(2);
+    expect(stepDigits(1)).toBe(0);
+    expect(stepDigits(0.001)).toBe(3);
+  });
+  it(`always lands inside the range on a step (seed ${SEED})`, () => {
+    fc.assert(
+      fc.property(fc.double({ min: -1e6, max: 1e6, noNaN: true }), (x) => {
+        const v = snapToStep(x, 0, 1, 0.05);
+        return v >= 0 && v <= 1 && Math.abs(v / 0.05 - Math.round(v / 0.05)) < 1e-9;
+      }),
+      FC_PARAMS,
+    );
+  });
+});
+
+describe('coerce', () => {
+  it('reports each kind of bad range value', () => {
+    expect(coerce('t', schema.t, 'abc')).toMatchObject({ value: 0.25, notice: expect.stringContaining('not a number') });
+    expect(coerce('t', schema.t, '5')).toMatchObject({ value: 1, notice: expect.stringContaining('above the maximum') });
+    expect(coerce('t', schema.t, '-5')).toMatchObject({ value: 0, notice: expect.stringContaining('below the minimum') });
+    expect(coerce('t', schema.t, '0.33')).toMatchObject({ value: 0.35, notice: expect.stringContaining('step') });
+    expect(coerce('t', schema.t, '0.3')).toEqual({ value: 0.3 });
+    expect(coerce('t', schema.t, Number.NaN).value).toBe(0.25);
+    expect(coerce('t', schema.t, Infinity).value).toBe(0.25);
+  });
+  it('accepts only listed options and on/off words', () => {
+    expect(coerce('method', schema.method, 'lerp')).toEqual({ value: 'lerp' });
+    expect(coerce('method', schema.method, 'toString').value).toBe('slerp');
+    expect(coerce('method', schema.method, '__proto__').notice).toContain('not one of');
+    expect(coerce('on', schema.on, '1')).toEqual({ value: true });
+    expect(coerce('on', schema.on, 'off')).toEqual({ value: false });
+    expect(coerce('on', schema.on, 'maybe').notice).toContain('on/off');
+  });
+  it('repairs point lists: count, range, order', () => {
+    expect(coerce('keys', schema.keys, '0,0;1,1')).toEqual({ value: [[0, 0], [1, 1]] });
+    expect(coerce('keys', schema.keys, '0,0').notice).toContain('2–4 points');
+    expect(coerce('keys', schema.keys, '0,0;1').notice).toContain('2–4 points');
+    const r = coerce('keys', schema.keys, '0.5,9;0.2,x');
+    expect(r.value).toEqual([[0.5, 1], [0.5, 0]]);
+    expect(r.notice).toContain('adjusted');
+  });
+  it('never returns a value out of the schema (hostile strings)', () => {
+    const hostile = ['<script>alert(1)</script>', '"><img src=x onerror=alert(1)>', '1e308', '-1e308', 'NaN', '', '∞', 'x'.repeat(5000)];
+    for (const h of hostile) {
+      const t = coerce('t', schema.t, h).value as number;
+      expect(t >= 0 && t <= 1).toBe(true);
+      expect(['lerp', 'slerp']).toContain(coerce('method', schema.method, h).value);
+      expect(Array.isArray(coerce('keys', schema.keys, h).value)).toBe(true);
+    }
+  });
+});
+
+describe('URL state', () => {
+  it('round-trips every state through the query string', () => {
+    const values = { ...defaults(schema), t: 0.6, method: 'lerp', on: true, keys: [[0, -0.5], [0.4, 0.25], [1, 1]] };
+    const q = toQuery(schema, values);
+    expect(q).toBe('t=0.6&method=lerp&on=1&keys=0,-0.5;0.4,0.25;1,1');
+    const back = parseQuery(schema, `?${q}`);
+    expect(back.notices).toEqual([]);
+    expect(back.values).toEqual(values);
+  });
+  it('writes only what differs from the defaults, keeping page keys', () => {
+    expect(toQuery(schema, defaults(schema))).toBe('');
+    expect(toQuery(schema, defaults(schema), { embed: '1' })).toBe('embed=1');
+  });
+  it('ignores unknown and repeated keys with a notice each', () => {
+    const { values, notices } = parseQuery(schema, '?t=0.5&t=0.75&zzz=1&embed=1&figure=main');
+    expect(values.t).toBe(0.5);
+    expect(notices.map((n) => n.key)).toEqual(['t', 'zzz']);
+  });
+  it(`parses any string to a valid state (seed ${SEED})`, () => {
+    fc.assert(
+      fc.property(fc.string({ maxLength: 200 }), (s) => {
+        const { values } = parseQuery(schema, s);
+        return (
+          values.t >= 0 && values.t <= 1 && values.n >= 1 && values.n <= 6 && ['lerp', 'slerp'].includes(values.method) &&
+          typeof values.on === 'boolean' && values.keys.length >= 2
+        );
+      }),
+      FC_PARAMS,
+    );
+  });
+  it('formatValue is the inverse of coerce on valid values', () => {
+    expect(coerce('t', schema.t, formatValue(schema.t, 0.35)).value).toBe(0.35);
+    expect(coerce('on', schema.on, formatValue(schema.on, true)).value).toBe(true);
+  });
+  it('defaults are fresh copies', () => {
+    const a = defaults(schema);
+    a.keys[0][0] = 0.5;
+    expect(defaults(schema).keys[0][0]).toBe(0);
+  });
+});

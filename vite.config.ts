@@ -1,0 +1,21 @@
+import { fileURLToPath } from 'node:url';
+import { defineConfig } from 'vite';
+import { lessonsPlugin } from './src/build/plugin.ts';
+
+const root = fileURLToPath(new URL('.', import.meta.url));
+
+// base './': the built site works from any sub-path of any static host.
+export default defineConfig({
+  base: './',
+  root,
+  publicDir: 'public',
+  plugins: [lessonsPlugin(root)],
+  build: {
+    outDir: 'dist',
+    emptyOutDir: true,
+    target: 'es2022',
+    chunkSizeWarningLimit: 800,
+  },
+  server: { port: 5173 },
+  preview: { port: 4173 },
+});
