@@ -47,6 +47,7 @@ const params = {
     step: 0.01,
     minCount: MAX_DEGREE + 1,
     maxCount: MAX_DEGREE + 1,
+    rowLabels: ['P0', 'P1', 'P2', 'P3', 'P4', 'P5', 'end'],
     default: [
       [-0.9, -0.6],
       [-0.75, 0.75],

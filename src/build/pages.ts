@@ -82,13 +82,16 @@ export function discoverLessons(root: string): LessonMeta[] {
 export const escapeHtml = (s: string) =>
   s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 
+/** The dev server injects styles inline for hot reload, so only built pages carry the CSP. */
+let withCsp = true;
+
 function head(title: string, description: string, extra = ''): string {
   return `<!doctype html>
 <html lang="en">
 <head>
 <meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1">
-<meta http-equiv="Content-Security-Policy" content="${CSP}">
+${withCsp ? `<meta http-equiv="Content-Security-Policy" content="${CSP}">` : ''}
 <title>${escapeHtml(title)}</title>
 <meta name="description" content="${escapeHtml(description)}">
 <link rel="icon" href="data:,">
@@ -196,7 +199,12 @@ export function oembed(lesson: LessonMeta, courseUrl: string): string {
 }
 
 /** Writes every generated page; returns the HTML entry files for the build. */
-export function writePages(root: string, courseUrl: string): { inputs: Record<string, string>; lessons: LessonMeta[] } {
+export function writePages(
+  root: string,
+  courseUrl: string,
+  csp = true,
+): { inputs: Record<string, string>; lessons: LessonMeta[] } {
+  withCsp = csp;
   const lessons = discoverLessons(root);
   const inputs: Record<string, string> = { home: join(root, 'index.html') };
   writeFileSync(inputs.home, homePage(lessons));

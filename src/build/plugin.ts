@@ -11,10 +11,12 @@ import { writePages } from './pages.ts';
 export function lessonsPlugin(root: string): Plugin {
   const courseUrl = process.env.COURSE_URL ?? '../../';
   let lessons: ReturnType<typeof writePages>['lessons'] = [];
+  let csp = true;
   return {
     name: 'basic-animation-lessons',
-    config() {
-      const generated = writePages(root, courseUrl);
+    config(_, env) {
+      csp = env.command === 'build';
+      const generated = writePages(root, courseUrl, csp);
       lessons = generated.lessons;
       return { build: { rollupOptions: { input: generated.inputs } } };
     },
@@ -23,7 +25,7 @@ export function lessonsPlugin(root: string): Plugin {
         const rel = relative(root, file);
         if (!/^lessons\/[^/]+\/lesson\.md$/.test(rel) && !/^src\/core\/.+\.ts$/.test(rel)) return;
         try {
-          lessons = writePages(root, courseUrl).lessons;
+          lessons = writePages(root, courseUrl, csp).lessons;
           server.ws.send({ type: 'full-reload' });
         } catch (e) {
           server.config.logger.error((e as Error).message);

@@ -507,8 +507,9 @@ export function speedAt(points: ArrayLike<number>, stride: number, t: number): n
 // Arc length
 
 /**
- * Allocates an empty arc-length table of `samples` + 1 entries with t[k] =
- * k / samples, to be filled by {@link arcLengthTableInto}.
+ * Allocates an arc-length table of `samples` + 1 zeroed entries, to be filled
+ * (t[k] = k / samples and s) by {@link arcLengthTableInto}. Allocate once,
+ * refill per frame.
  *
  * @param samples number of chords, ≥ 1; a non-integer is floored
  * @throws RangeError when samples (after flooring) is < 1 or not finite

@@ -104,8 +104,9 @@ function createPointsControl(
   const build = () => {
     grid.replaceChildren();
     inputs = current.map((p, i) => {
-      const row = el('div', { class: 'points-row', role: 'group', 'aria-label': `${spec.label}: point ${i + 1}` });
-      row.append(el('span', { class: 'points-index', 'aria-hidden': 'true' }, String(i + 1)));
+      const rowName = spec.rowLabels?.[i] ?? String(i + 1);
+      const row = el('div', { class: 'points-row', role: 'group', 'aria-label': `${spec.label}: ${rowName}` });
+      row.append(el('span', { class: 'points-index', 'aria-hidden': 'true' }, rowName));
       grid.append(row);
       return p.map((c, d) => {
         const fid = `${id}-${i}-${d}`;

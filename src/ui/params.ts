@@ -51,6 +51,8 @@ export interface PointsParam {
   default: readonly (readonly number[])[];
   /** When set, coordinate `sortedAxis` must not decrease along the list (key times). */
   sortedAxis?: number;
+  /** Names of the rows in the controls (default: 1, 2, 3, …). */
+  rowLabels?: readonly string[];
 }
 
 export type ParamSpec = RangeParam | SelectParam | CheckboxParam | PointsParam;

@@ -1,0 +1,107 @@
+#!/usr/bin/env node
+/**
+ * `npm run bench`: benchmarks, printed as tables; they never fail.
+ *
+ *   1. the core against its peers (three.js, gl-matrix) in the same run: bench/*.bench.ts
+ *   2. every lesson page in headless Chromium with software GL: the median
+ *      frame time at 960×540 while it animates, and the gzipped size of the
+ *      JavaScript the page loads (targets: ≤ 33 ms, ≤ 200 KB)
+ *
+ * `npm run bench -- core` or `-- pages` runs one part.
+ */
+import { spawnSync } from 'node:child_process';
+import { readdirSync, existsSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
+import { CHROMIUM_ARGS, findChromium } from './find-chromium.mjs';
+import { serve } from './serve.mjs';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+process.chdir(root);
+const only = process.argv[2];
+const FRAME_TARGET_MS = 33;
+const JS_TARGET_KB = 200;
+const SAMPLE_MS = 3000;
+
+if (!only || only === 'core') {
+  console.log('## Core functions against their peers (ns per operation, same run)');
+  const r = spawnSync('npx', ['vitest', 'run', '-c', 'bench/vitest.config.ts', '--reporter=dot'], { stdio: 'inherit' });
+  if (r.status !== 0) console.log(`(core benchmarks exited with ${r.status})`);
+}
+
+if (!only || only === 'pages') {
+  const lessons = readdirSync(join(root, 'lessons')).filter((s) => existsSync(join(root, 'lessons', s, 'lesson.md'))).sort();
+  const { build } = await import('vite');
+  await build({ root, logLevel: 'warn' });
+  const server = await serve({ root: join(root, 'dist'), base: '/course/', port: 0 });
+  const { chromium } = await import('@playwright/test');
+  const browser = await chromium.launch({ executablePath: await findChromium(), args: [...CHROMIUM_ARGS] });
+  const rows = [];
+  for (const slug of lessons) {
+    const page = await browser.newPage({ viewport: { width: 1600, height: 1000 }, deviceScaleFactor: 1 });
+    const scripts = new Map();
+    page.on('response', async (res) => {
+      if (res.request().resourceType() === 'script') scripts.set(res.url(), await res.body().catch(() => Buffer.alloc(0)));
+    });
+    // The first figure alone (embed view), its canvas sized to exactly 960×540 CSS px.
+    await page.goto(`${server.url}lessons/${slug}/?embed=1`);
+    await page.evaluate(() => window.__lesson.ready);
+    const result = await page.evaluate(async (ms) => {
+      const hook = window.__lesson;
+      const canvas = document.querySelector('canvas');
+      const host = canvas?.parentElement;
+      if (host) {
+        host.style.width = '960px';
+        host.style.height = '540px';
+        host.style.aspectRatio = 'auto';
+        await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      }
+      const play = document.querySelector('.transport-play');
+      if (play && play.getAttribute('aria-pressed') !== 'true') play.click();
+      // Let it warm up, then time animation frames.
+      await new Promise((r) => setTimeout(r, 500));
+      const intervals = [];
+      let last = performance.now();
+      const t0 = last;
+      await new Promise((resolve) => {
+        const tick = (now) => {
+          intervals.push(now - last);
+          last = now;
+          if (now - t0 < ms) requestAnimationFrame(tick);
+          else resolve();
+        };
+        requestAnimationFrame(tick);
+      });
+      intervals.sort((a, b) => a - b);
+      const info = hook.info();
+      const fig = Object.values(info.figures)[0];
+      return {
+        frameMs: intervals[intervals.length >> 1],
+        frames: intervals.length,
+        renderMs: fig?.frameMs.median ?? NaN,
+        triangles: fig?.render.triangles ?? 0,
+        calls: fig?.render.calls ?? 0,
+        size: canvas ? `${canvas.width}×${canvas.height}` : '-',
+        playing: info.playing,
+      };
+    }, SAMPLE_MS);
+    let raw = 0, gz = 0;
+    for (const body of scripts.values()) {
+      raw += body.length;
+      gz += gzipSync(body, { level: 9 }).length;
+    }
+    rows.push({ slug, ...result, rawKB: raw / 1024, gzKB: gz / 1024 });
+    await page.close();
+  }
+  await browser.close();
+  await server.close();
+  console.log('\n## Lesson pages in headless Chromium, software GL (SwiftShader), 960×540 embed view, animating');
+  console.log(`| lesson | canvas | median frame (ms) | target ≤ ${FRAME_TARGET_MS} | CPU render (ms) | draw calls | triangles | JS gzip (KB) | target ≤ ${JS_TARGET_KB} |`);
+  console.log('|---|---|---|---|---|---|---|---|---|');
+  for (const r of rows) {
+    console.log(
+      `| ${r.slug} | ${r.size} | ${r.frameMs.toFixed(1)} | ${r.frameMs <= FRAME_TARGET_MS ? 'yes' : 'NO'} | ${r.renderMs.toFixed(2)} | ${r.calls} | ${r.triangles} | ${r.gzKB.toFixed(1)} (raw ${r.rawKB.toFixed(0)}) | ${r.gzKB <= JS_TARGET_KB ? 'yes' : 'NO'} |`,
+    );
+  }
+}

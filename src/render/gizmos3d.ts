@@ -1,0 +1,280 @@
+/**
+ * Shared 3D pieces for the rotation figures: a lit view with an orbiting
+ * camera, arrows, traces (polylines with preallocated buffers), axes, and an
+ * asymmetric object whose orientation is easy to read.
+ */
+import {
+  AmbientLight,
+  BoxGeometry,
+  BufferAttribute,
+  BufferGeometry,
+  Color,
+  ConeGeometry,
+  CylinderGeometry,
+  DirectionalLight,
+  DynamicDrawUsage,
+  Group,
+  Line,
+  LineBasicMaterial,
+  Mesh,
+  MeshLambertMaterial,
+  PerspectiveCamera,
+  Quaternion,
+  Scene,
+  SphereGeometry,
+  Vector3,
+  type WebGLRenderer,
+} from 'three';
+import type { Stage } from './stage';
+import { palette } from './theme';
+
+const Y_UP = new Vector3(0, 1, 0);
+
+/**
+ * A perspective view into a region of the canvas. The camera orbits the
+ * origin on a sphere (azimuth, elevation), by dragging or with the arrow keys
+ * when the canvas has focus.
+ */
+export class View3D {
+  readonly scene = new Scene();
+  readonly camera = new PerspectiveCamera(40, 1, 0.1, 100);
+  x = 0;
+  y = 0;
+  width = 1;
+  height = 1;
+
+  constructor(
+    public azimuth = 0.6,
+    public elevation = 0.35,
+    public distance = 6,
+    background: number = palette.background,
+  ) {
+    this.scene.background = new Color(background);
+    this.scene.add(new AmbientLight(0xffffff, 1.6));
+    const sun = new DirectionalLight(0xffffff, 2.2);
+    sun.position.set(3, 5, 4);
+    this.scene.add(sun);
+    this.placeCamera();
+  }
+
+  layout(x: number, y: number, width: number, height: number): void {
+    this.x = x;
+    this.y = y;
+    this.width = Math.max(1, width);
+    this.height = Math.max(1, height);
+    this.camera.aspect = this.width / this.height;
+    this.camera.updateProjectionMatrix();
+  }
+
+  placeCamera(): void {
+    const e = Math.max(-1.45, Math.min(1.45, this.elevation));
+    this.elevation = e;
+    this.camera.position.set(
+      this.distance * Math.cos(e) * Math.sin(this.azimuth),
+      this.distance * Math.sin(e),
+      this.distance * Math.cos(e) * Math.cos(this.azimuth),
+    );
+    this.camera.up.copy(Y_UP);
+    this.camera.lookAt(0, 0, 0);
+  }
+
+  render(renderer: WebGLRenderer, canvasHeight: number): void {
+    const yGl = canvasHeight - this.y - this.height;
+    renderer.setScissorTest(true);
+    renderer.setViewport(this.x, yGl, this.width, this.height);
+    renderer.setScissor(this.x, yGl, this.width, this.height);
+    renderer.render(this.scene, this.camera);
+    renderer.setScissorTest(false);
+  }
+
+  contains(px: number, py: number): boolean {
+    return px >= this.x && px < this.x + this.width && py >= this.y && py < this.y + this.height;
+  }
+
+  /** World point → CSS pixel from the canvas's top left (for labels), written into out. */
+  toPixel(out: number[], p: Vector3): number[] {
+    const v = scratch.copy(p).project(this.camera);
+    out[0] = this.x + ((v.x + 1) / 2) * this.width;
+    out[1] = this.y + ((1 - v.y) / 2) * this.height;
+    return out;
+  }
+}
+const scratch = new Vector3();
+
+/**
+ * Orbit the views by dragging on them (and with arrow keys on the focused
+ * canvas, unless a scene handles them first). Calls onChange after each move.
+ */
+export function enableOrbit(stage: Stage, views: View3D[], onChange: () => void): void {
+  const canvas = stage.canvas;
+  let active: View3D | null = null;
+  let lastX = 0, lastY = 0;
+  stage.listen(canvas, 'pointerdown', (e) => {
+    const r = canvas.getBoundingClientRect();
+    const x = e.clientX - r.left, y = e.clientY - r.top;
+    active = views.find((v) => v.contains(x, y)) ?? null;
+    if (!active) return;
+    lastX = e.clientX;
+    lastY = e.clientY;
+    canvas.setPointerCapture(e.pointerId);
+  });
+  stage.listen(canvas, 'pointermove', (e) => {
+    if (!active) return;
+    const dx = e.clientX - lastX, dy = e.clientY - lastY;
+    lastX = e.clientX;
+    lastY = e.clientY;
+    for (const v of views) {
+      v.azimuth -= dx * 0.01;
+      v.elevation += dy * 0.01;
+      v.placeCamera();
+    }
+    onChange();
+  });
+  const stop = (e: PointerEvent) => {
+    active = null;
+    if (canvas.hasPointerCapture(e.pointerId)) canvas.releasePointerCapture(e.pointerId);
+  };
+  stage.listen(canvas, 'pointerup', stop);
+  stage.listen(canvas, 'pointercancel', stop);
+  stage.listen(canvas, 'keydown', (e) => {
+    if (e.defaultPrevented) return;
+    const d = { ArrowLeft: [0.1, 0], ArrowRight: [-0.1, 0], ArrowUp: [0, 0.1], ArrowDown: [0, -0.1] }[e.key];
+    if (!d) return;
+    e.preventDefault();
+    for (const v of views) {
+      v.azimuth += d[0];
+      v.elevation += d[1];
+      v.placeCamera();
+    }
+    onChange();
+  });
+}
+
+/** An arrow from an origin along a vector: a cylinder shaft and a cone head. */
+export class Arrow {
+  readonly group = new Group();
+  private readonly shaft: Mesh;
+  private readonly head: Mesh;
+  private readonly q = new Quaternion();
+  private readonly dir = new Vector3();
+
+  constructor(color: number, readonly radius = 0.035) {
+    const material = new MeshLambertMaterial({ color });
+    this.shaft = new Mesh(new CylinderGeometry(radius, radius, 1, 12), material);
+    this.head = new Mesh(new ConeGeometry(radius * 2.6, 1, 16), material);
+    this.group.add(this.shaft, this.head);
+  }
+
+  /** Points from (ox, oy, oz) along (vx, vy, vz); hidden when the vector is (nearly) zero. */
+  set(ox: number, oy: number, oz: number, vx: number, vy: number, vz: number): void {
+    const len = Math.hypot(vx, vy, vz);
+    this.group.visible = len > 1e-6;
+    if (!this.group.visible) return;
+    this.dir.set(vx / len, vy / len, vz / len);
+    this.q.setFromUnitVectors(Y_UP, this.dir);
+    const headLen = Math.min(len * 0.4, this.radius * 7);
+    const shaftLen = len - headLen;
+    this.group.position.set(ox, oy, oz);
+    this.group.quaternion.copy(this.q);
+    this.shaft.scale.set(1, Math.max(shaftLen, 1e-4), 1);
+    this.shaft.position.set(0, shaftLen / 2, 0);
+    this.head.scale.set(1, headLen, 1);
+    this.head.position.set(0, shaftLen + headLen / 2, 0);
+  }
+
+  setColor(color: number): void {
+    (this.shaft.material as MeshLambertMaterial).color.setHex(color);
+  }
+}
+
+/** A 3D polyline of up to `capacity` points (a path traced on a sphere, a circle). */
+export class Trace {
+  readonly line: Line;
+  private readonly positions: Float32Array;
+
+  constructor(readonly capacity: number, color: number, opacity = 1) {
+    this.positions = new Float32Array(capacity * 3);
+    const geometry = new BufferGeometry();
+    const attr = new BufferAttribute(this.positions, 3);
+    attr.setUsage(DynamicDrawUsage);
+    geometry.setAttribute('position', attr);
+    geometry.setDrawRange(0, 0);
+    this.line = new Line(geometry, new LineBasicMaterial({ color, transparent: opacity < 1, opacity }));
+    this.line.frustumCulled = false;
+  }
+
+  /** Sets point i; call commit(count) after the last one. */
+  setPoint(i: number, x: number, y: number, z: number): void {
+    this.positions[3 * i] = x;
+    this.positions[3 * i + 1] = y;
+    this.positions[3 * i + 2] = z;
+  }
+
+  commit(count: number): void {
+    this.line.geometry.attributes.position.needsUpdate = true;
+    this.line.geometry.setDrawRange(0, Math.min(count, this.capacity));
+  }
+}
+
+/** The x, y, z axes as red, green, blue arrows of the given length. */
+export function axesArrows(length = 1.6): Group {
+  const g = new Group();
+  const colors = [palette.vermillion, palette.green, palette.blue];
+  for (let i = 0; i < 3; i++) {
+    const a = new Arrow(colors[i], 0.02);
+    a.set(0, 0, 0, i === 0 ? length : 0, i === 1 ? length : 0, i === 2 ? length : 0);
+    g.add(a.group);
+  }
+  return g;
+}
+
+/**
+ * An object whose orientation reads at a glance: a body along +x (the nose,
+ * orange), a fin along +y (blue), and a wing along z (grey), so no rotation
+ * looks like another.
+ */
+export function orientationMarker(scale = 1): Group {
+  const g = new Group();
+  const body = new Mesh(new BoxGeometry(1.6 * scale, 0.28 * scale, 0.28 * scale), new MeshLambertMaterial({ color: 0xd8d3c4 }));
+  const nose = new Mesh(new ConeGeometry(0.2 * scale, 0.45 * scale, 16), new MeshLambertMaterial({ color: palette.orange }));
+  nose.rotation.z = -Math.PI / 2;
+  nose.position.x = 1.02 * scale;
+  const fin = new Mesh(new BoxGeometry(0.35 * scale, 0.55 * scale, 0.06 * scale), new MeshLambertMaterial({ color: palette.blue }));
+  fin.position.set(-0.55 * scale, 0.38 * scale, 0);
+  const wing = new Mesh(new BoxGeometry(0.45 * scale, 0.06 * scale, 1.5 * scale), new MeshLambertMaterial({ color: 0x8a877f }));
+  wing.position.x = 0.05 * scale;
+  g.add(body, nose, fin, wing);
+  return g;
+}
+
+/** A faint wireframe-like sphere (latitude and longitude circles) to trace paths on. */
+export function guideSphere(radius: number, color: number = palette.grid): Group {
+  const g = new Group();
+  const n = 64;
+  for (let k = 0; k < 6; k++) {
+    const ring = new Trace(n + 1, color);
+    const lon = (k * Math.PI) / 6;
+    for (let i = 0; i <= n; i++) {
+      const a = (2 * Math.PI * i) / n;
+      ring.setPoint(i, radius * Math.cos(a) * Math.cos(lon), radius * Math.sin(a), radius * Math.cos(a) * Math.sin(lon));
+    }
+    ring.commit(n + 1);
+    g.add(ring.line);
+  }
+  for (let k = -2; k <= 2; k++) {
+    const ring = new Trace(n + 1, color);
+    const lat = (k * Math.PI) / 6;
+    for (let i = 0; i <= n; i++) {
+      const a = (2 * Math.PI * i) / n;
+      ring.setPoint(i, radius * Math.cos(lat) * Math.cos(a), radius * Math.sin(lat), radius * Math.cos(lat) * Math.sin(a));
+    }
+    ring.commit(n + 1);
+    g.add(ring.line);
+  }
+  return g;
+}
+
+/** A small sphere marker. */
+export function dot(color: number, radius = 0.06): Mesh {
+  return new Mesh(new SphereGeometry(radius, 16, 12), new MeshLambertMaterial({ color }));
+}
