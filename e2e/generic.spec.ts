@@ -24,7 +24,6 @@ import {
   seedOf,
   snapshots,
   test,
-  waitForLesson,
   type ParamSpec,
   type Params,
   type Schema,
@@ -36,12 +35,20 @@ const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'];
 /** Hostile query strings per lesson, and how many one test loads. */
 const HOSTILE_COUNT = 200;
 const HOSTILE_CHUNK = 50;
+/**
+ * Every HOSTILE_WEBGL_EVERY-th hostile URL loads with WebGL2 (all figures,
+ * real scenes); the others load with WebGL2 switched off, which runs the same
+ * URL parsing, validation, notices, controls, plots and readouts at a quarter
+ * of the cost on software GL. E2E_HOSTILE_WEBGL=all loads every one with WebGL2.
+ */
+const HOSTILE_WEBGL_EVERY = process.env.E2E_HOSTILE_WEBGL === 'all' ? 1 : 4;
 /** The controls test is split in this many tests (control i goes to part i mod PARTS). */
-const CONTROL_PARTS = 3;
+const CONTROL_PARTS = 2;
 const REMOUNTS = 30;
 
 async function axe(page: Page, what: string): Promise<void> {
-  const result = await new AxeBuilder({ page }).withTags(AXE_TAGS).analyze();
+  // @axe-core/playwright may type against another playwright-core version than @playwright/test.
+  const result = await new AxeBuilder({ page } as unknown as ConstructorParameters<typeof AxeBuilder>[0]).withTags(AXE_TAGS).analyze();
   const report = result.violations
     .map(
       (v) =>
@@ -52,7 +59,10 @@ async function axe(page: Page, what: string): Promise<void> {
           .join('\n'),
     )
     .join('\n');
-  expect(result.violations, `axe found accessibility violations on ${what}:\n${report}`).toEqual([]);
+  expect(
+    result.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.length} element(s)`),
+    `axe found accessibility violations on ${what}:\n${report}`,
+  ).toEqual([]);
 }
 
 function url(lesson: E2ELesson, search = ''): string {
@@ -134,20 +144,26 @@ for (const lesson of lessons) {
 
     for (let part = 0; part < CONTROL_PARTS; part++) {
       test(`controls change the pixels and the URL, and the URL restores them (part ${part + 1}/${CONTROL_PARTS})`, async ({ page, context }) => {
-        test.setTimeout(120_000);
+        test.setTimeout(150_000);
         await openLesson(page, url(lesson));
         const schema = await schemaOf(page);
         const all = await visibleControls(page);
         expect(all.length, 'visible .param-control elements').toBeGreaterThan(0);
+        // Changes accumulate on one page (a reload per control costs too much on
+        // software GL); after the last control of each parameter, a fresh page
+        // opens the URL and must show the same state and the same pixels.
         const mine = all.filter((_, i) => i % CONTROL_PARTS === part);
         const fresh = await context.newPage();
         const failures: string[] = [];
-        for (const c of mine) {
-          await openLesson(page, url(lesson));
+        for (const [j, c] of mine.entries()) {
+          const control = page.locator(c.selector).nth(c.occurrence);
+          if (!(await control.isVisible()) || (await control.isDisabled())) {
+            test.info().annotations.push({ type: 'skipped control', description: `${c.label}: hidden or disabled after earlier changes` });
+            continue;
+          }
           const beforeHash = await hashes(page);
           const beforeParams = await params(page);
           const beforeSearch = await page.evaluate(() => location.search);
-          const control = page.locator(c.selector);
           const what = await changeControl(control, c, schema, beforeParams);
           if (!what) {
             failures.push(`${c.label}: found no other valid value to set`);
@@ -163,21 +179,17 @@ for (const lesson of lessons) {
             .poll(async () => (search = await page.evaluate(() => location.search)), { message: `${c.label}: URL after ${what}`, timeout: 3000 })
             .not.toBe(beforeSearch)
             .catch(() => failures.push(`${c.label}: ${what} did not change location.search (still ${JSON.stringify(beforeSearch)})`));
-          // The debounce may still be running for a later value: read the settled state.
-          await page.waitForTimeout(300);
-          search = await page.evaluate(() => location.search);
-          const settledParams = await params(page);
-          const settledHash = await hashes(page);
+          if (mine[j + 1]?.param === c.param) continue;
           await openLesson(fresh, url(lesson, search));
           const restoredParams = await params(fresh);
           const restoredHash = await hashes(fresh);
           for (const k of Object.keys(schema)) {
-            if (!sameValue(restoredParams[k], settledParams[k])) {
-              failures.push(`${c.label}: ${search} restores ${k}=${JSON.stringify(restoredParams[k])}, not ${JSON.stringify(settledParams[k])}`);
+            if (!sameValue(restoredParams[k], afterParams[k])) {
+              failures.push(`${c.label}: ${search} restores ${k}=${JSON.stringify(restoredParams[k])}, not ${JSON.stringify(afterParams[k])}`);
             }
           }
-          for (const id of Object.keys(settledHash)) {
-            if (restoredHash[id] !== settledHash[id]) failures.push(`${c.label}: ${search} restores different pixels in figure ${id}`);
+          for (const id of Object.keys(afterHash)) {
+            if (restoredHash[id] !== afterHash[id]) failures.push(`${c.label}: ${search} restores different pixels in figure ${id}`);
           }
           if (await fresh.locator('.notice').count()) failures.push(`${c.label}: ${search} shows a notice: ${await fresh.locator('.notice').first().textContent()}`);
         }
@@ -204,18 +216,19 @@ for (const lesson of lessons) {
       });
       expect(expected.inFigures.some((e) => e.param), 'a focusable .param-control').toBe(true);
 
-      // Tab from the top of the page, recording where focus goes.
-      await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
-      const visited = new Set<string>();
-      const wanted = new Set(expected.inFigures.map((e) => e.key));
-      let first: string | null = null;
-      for (let i = 0; i < expected.total + 20 && [...wanted].some((k) => !visited.has(k)); i++) {
-        await page.keyboard.press('Tab');
-        const key = await page.evaluate(() => (document.activeElement as HTMLElement | null)?.dataset.e2eFocus ?? null);
-        if (key === null) continue;
-        if (key === first) break; // wrapped around
-        first ??= key;
-        visited.add(key);
+      // Tab from the top of the page; the page logs where focus goes.
+      await page.evaluate(() => {
+        (document.activeElement as HTMLElement | null)?.blur();
+        const log: string[] = ((window as unknown as { __e2eFocus: string[] }).__e2eFocus = []);
+        document.addEventListener('focusin', (e) => log.push((e.target as HTMLElement).dataset?.e2eFocus ?? '?'), true);
+      });
+      const wanted = expected.inFigures.map((e) => e.key);
+      let visited = new Set<string>();
+      for (let pressed = 0; pressed < expected.total + 20; ) {
+        for (let k = 0; k < 25; k++, pressed++) await page.keyboard.press('Tab');
+        const log = await page.evaluate(() => (window as unknown as { __e2eFocus: string[] }).__e2eFocus);
+        visited = new Set(log);
+        if (wanted.every((k) => visited.has(k)) || log.indexOf(log[0], 1) > 0) break; // all seen, or wrapped around
       }
       const missed = expected.inFigures.filter((e) => !visited.has(e.key)).map((e) => e.desc);
       expect(missed, `not reachable with Tab:\n${missed.join('\n')}`).toEqual([]);
@@ -276,7 +289,7 @@ for (const lesson of lessons) {
         const fig = page.locator(`figure[data-figure="${id}"]`);
         await expect(fig).toBeVisible();
         await expect(page.locator('figure[data-figure]')).toHaveCount(1);
-        await expect(fig.locator('canvas')).toBeVisible();
+        await expect(fig.locator('[data-stage] canvas')).toBeVisible();
         await expect(fig.locator('.controls')).toBeVisible();
         expect(Object.keys(await hashes(page))).toEqual([id]);
       }
@@ -322,33 +335,40 @@ addEventListener('message', (e) => {
     for (let start = 0; start < HOSTILE_COUNT; start += HOSTILE_CHUNK) {
       const seed = seedOf(lesson.slug);
       const end = Math.min(HOSTILE_COUNT, start + HOSTILE_CHUNK);
-      test(`hostile query strings ${start + 1}–${end} of ${HOSTILE_COUNT} (seed ${seed}) are harmless and leave valid state`, async ({ page, guard }) => {
+      test(`hostile query strings ${start + 1}–${end} of ${HOSTILE_COUNT} (seed ${seed}) are harmless and leave valid state`, async ({ page, context, guard }) => {
         test.setTimeout(150_000);
         guard.disabled = true; // checked per URL below, with the URL in the message
         await openLesson(page, url(lesson));
         const schema = await schemaOf(page);
         const baselineScripts = await page.evaluate(() => document.scripts.length);
         guard.expectClean('the clean page');
+        const noGL = await context.newPage();
+        await noGL.addInitScript(disableWebGL2);
         const queries = hostileQueries(schema, lesson.figures, seed, HOSTILE_COUNT).slice(start, end);
         const failures: string[] = [];
+        const tally = { notice: 0, quiet: 0, unsure: 0 };
         const t0 = Date.now();
         for (const [i, q] of queries.entries()) {
+          const n = start + i;
+          const webgl = n % HOSTILE_WEBGL_EVERY === 0;
+          const p = webgl ? page : noGL;
           const mark = guard.mark();
-          const target = url(lesson, q);
-          const label = `#${start + i + 1} ${q.length > 140 ? `${q.slice(0, 140)}…` : q}`;
+          const label = `#${n + 1}${webgl ? '' : ' (no WebGL)'} ${q.length > 140 ? `${q.slice(0, 140)}…` : q}`;
           try {
-            await openLesson(page, target);
+            await openLesson(p, url(lesson, q));
           } catch (e) {
             failures.push(`${label}: page did not load: ${(e as Error).message.split('\n')[0]}`);
             continue;
           }
-          const s = await page.evaluate(inspectState);
-          for (const p of guard.since(mark)) failures.push(`${label}: [${p.kind}] ${p.text.split('\n')[0]}`);
+          const s = await p.evaluate(inspectState);
+          for (const pr of guard.since(mark)) failures.push(`${label}: [${pr.kind}] ${pr.text.split('\n')[0]}`);
           if (s.injected) failures.push(`${label}: ${s.injected} injected element(s) (img[src=x], [onerror], [onload])`);
           if (s.scripts !== baselineScripts) failures.push(`${label}: ${s.scripts} <script> elements, expected ${baselineScripts}`);
+          if (s.webgl2 !== webgl) failures.push(`${label}: WebGL2 is ${s.webgl2}, expected ${webgl}`);
           for (const why of invalidParams(schema, s.params)) failures.push(`${label}: invalid state ${why}`);
           for (const why of controlMismatches(schema, s.params, s.controls)) failures.push(`${label}: control ${why}`);
           const exp = expectationFor(schema, lesson.figures, s.search);
+          tally[exp.notice ? 'notice' : exp.quiet ? 'quiet' : 'unsure']++;
           if (exp.embed !== s.embed) failures.push(`${label}: embed mode is ${s.embed}, expected ${exp.embed}`);
           if (exp.notice && s.notices.length === 0) failures.push(`${label}: no visible .notice, though: ${exp.reasons.join('; ')}`);
           if (exp.quiet && s.notices.length > 0) failures.push(`${label}: notice for a valid address: ${s.notices[0]}`);
@@ -358,7 +378,10 @@ addEventListener('message', (e) => {
         }
         const seconds = (Date.now() - t0) / 1000;
         test.info().annotations.push({ type: 'timing', description: `${queries.length} loads in ${seconds.toFixed(1)} s` });
-        console.log(`[${lesson.slug}] hostile ${start + 1}–${end}: ${queries.length} loads in ${seconds.toFixed(1)} s`);
+        console.log(
+          `[${lesson.slug}] hostile ${start + 1}–${end}: ${queries.length} loads in ${seconds.toFixed(1)} s ` +
+            `(${tally.notice} must show a notice, ${tally.quiet} must not, ${tally.unsure} either)`,
+        );
         expect(failures, `${failures.length} problem(s):\n${failures.slice(0, 40).join('\n')}`).toEqual([]);
       });
     }
@@ -369,14 +392,14 @@ addEventListener('message', (e) => {
       for (const id of lesson.figures) {
         const fig = page.locator(`figure[data-figure="${id}"]`);
         const status = fig.locator('.figure-status');
-        await fig.locator('canvas').evaluate((c) => {
+        await fig.locator('[data-stage] canvas').evaluate((c) => {
           const ext = (c as HTMLCanvasElement).getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
           (c as unknown as { __e2eLose: WEBGL_lose_context }).__e2eLose = ext;
           ext.loseContext();
         });
         await expect(status, `${id}: a notice while the context is lost`).toHaveText(/\S/);
         await expect(status).toBeVisible();
-        await fig.locator('canvas').evaluate((c) => (c as unknown as { __e2eLose: WEBGL_lose_context }).__e2eLose.restoreContext());
+        await fig.locator('[data-stage] canvas').evaluate((c) => (c as unknown as { __e2eLose: WEBGL_lose_context }).__e2eLose.restoreContext());
         await expect(status, `${id}: notice cleared after restore`).toHaveText('');
         await frame(page);
         expect(await page.evaluate((f) => window.__lesson!.info().figures[f].lost, id)).toBe(false);
@@ -385,7 +408,7 @@ addEventListener('message', (e) => {
     });
 
     test(`${REMOUNTS} remounts: no context warnings, no leaks, same pixels`, async ({ page, guard }) => {
-      test.setTimeout(120_000);
+      test.setTimeout(180_000);
       await openLesson(page, url(lesson));
       const before = await hashes(page);
       const baseline = await page.evaluate(() => window.__lesson!.info());
@@ -405,13 +428,7 @@ addEventListener('message', (e) => {
     });
 
     test('without WebGL2: a fallback per figure, the prose intact, no errors', async ({ page }) => {
-      await page.addInitScript(() => {
-        const original = HTMLCanvasElement.prototype.getContext;
-        HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
-          if (type === 'webgl2') return null;
-          return (original as (...a: unknown[]) => RenderingContext | null).call(this, type, ...rest);
-        } as typeof HTMLCanvasElement.prototype.getContext;
-      });
+      await page.addInitScript(disableWebGL2);
       await openLesson(page, url(lesson));
       const fallbacks = page.locator('.figure-fallback');
       await expect(fallbacks).toHaveCount(lesson.figures.length);
@@ -419,7 +436,7 @@ addEventListener('message', (e) => {
       await expect(page.locator('article h1')).toHaveText(lesson.title);
       expect(await page.locator('article p').count()).toBeGreaterThan(2);
       expect(await page.evaluate(() => window.__lesson!.info().webgl2)).toBe(false);
-      expect(await page.locator('figure[data-figure] canvas[role="img"]').count(), 'no WebGL canvases').toBe(0);
+      expect(await page.locator('figure[data-figure] [data-stage] canvas').count(), 'no WebGL canvases').toBe(0);
     });
   });
 }
@@ -427,8 +444,19 @@ addEventListener('message', (e) => {
 // ---------------------------------------------------------------------------
 // Helpers of this suite.
 
+/** Init script: the browser has no WebGL2 (getContext('webgl2') gives null). */
+function disableWebGL2(): void {
+  const original = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+    if (type === 'webgl2') return null;
+    return (original as (...a: unknown[]) => RenderingContext | null).call(this, type, ...rest);
+  } as typeof HTMLCanvasElement.prototype.getContext;
+}
+
 interface ControlRef {
   selector: string;
+  /** Index among the elements matching selector (a parameter may have a control under several figures). */
+  occurrence: number;
   label: string;
   param: string;
   kind: 'range' | 'select' | 'checkbox' | 'number';
@@ -438,9 +466,9 @@ interface ControlRef {
 
 /** The visible, enabled schema controls, in page order, with a stable selector each. */
 async function visibleControls(page: Page): Promise<ControlRef[]> {
-  return page.evaluate(() =>
-    [...document.querySelectorAll<HTMLElement>('.param-control')]
-      .filter((e) => !(e as HTMLInputElement).disabled && e.checkVisibility({ visibilityProperty: true }))
+  return page.evaluate(() => {
+    const seen = new Map<string, number>();
+    return [...document.querySelectorAll<HTMLElement>('.param-control')]
       .map((e) => {
         const param = e.dataset.param!;
         const point = e.dataset.point;
@@ -448,16 +476,23 @@ async function visibleControls(page: Page): Promise<ControlRef[]> {
         const kind = (e.tagName === 'SELECT' ? 'select' : (e as HTMLInputElement).type) as 'range' | 'select' | 'checkbox' | 'number';
         let selector = `.param-control[data-param="${param}"]`;
         if (point !== undefined) selector += `[data-point="${point}"][data-axis="${axis}"]`;
+        const occurrence = seen.get(selector) ?? 0;
+        seen.set(selector, occurrence + 1);
+        const figure = e.closest<HTMLElement>('figure[data-figure]')?.dataset.figure ?? '?';
         return {
+          e,
           selector,
-          label: `${param}${point !== undefined ? `[${point}][${axis}]` : ''} (${kind})`,
+          occurrence,
+          label: `${param}${point !== undefined ? `[${point}][${axis}]` : ''} (${kind} in ${figure})`,
           param,
           kind,
           point: point === undefined ? undefined : Number(point),
           axis: axis === undefined ? undefined : Number(axis),
         };
-      }),
-  );
+      })
+      .filter(({ e }) => !(e as HTMLInputElement).disabled && e.checkVisibility({ visibilityProperty: true }))
+      .map(({ e: _e, ...ref }) => ref);
+  });
 }
 
 const snap = (x: number, min: number, max: number, step: number) =>
@@ -516,6 +551,7 @@ async function changeControl(control: Locator, c: ControlRef, schema: Schema, va
 
 interface PageState {
   search: string;
+  webgl2: boolean;
   params: Params;
   embed: boolean;
   notices: string[];
@@ -540,6 +576,7 @@ function inspectState(): PageState {
   });
   return {
     search: location.search,
+    webgl2: window.__lesson!.info().webgl2,
     params: window.__lesson!.params,
     embed: document.documentElement.classList.contains('embed'),
     notices: [...document.querySelectorAll<HTMLElement>('.notice')].filter((n) => n.checkVisibility()).map((n) => n.textContent ?? ''),
@@ -586,6 +623,3 @@ function controlMismatches(schema: Schema, values: Params, controls: PageState['
   }
   return out;
 }
-
-// Unused until a test needs it directly; kept so per-lesson specs can reuse the pattern.
-export { waitForLesson };

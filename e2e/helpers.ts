@@ -128,27 +128,9 @@ export const test = base.extend<{ guard: Guard }>({
 // ---------------------------------------------------------------------------
 // The test hook.
 
-declare global {
-  interface Window {
-    __lesson?: {
-      id: string;
-      readonly params: Params;
-      schema: Schema;
-      figures: string[];
-      setParam(name: string, value: unknown): unknown;
-      ready: Promise<void>;
-      frame(): Promise<void>;
-      snapshot(): Record<string, Snap>;
-      info(): {
-        figures: Record<string, { memory: { geometries: number; textures: number }; lost: boolean; width: number; height: number }>;
-        stats: { active: number; mounted: number; disposed: number; leakedGeometries: number; leakedTextures: number };
-        playing: boolean;
-        webgl2: boolean;
-      };
-      remount(): Promise<void>;
-    };
-  }
-}
+// window.__lesson is typed by the platform (src/ui/page.ts, LessonHook); importing
+// the type keeps this suite in step when the hook changes.
+export type { LessonHook } from '../src/ui/page';
 
 /** Waits until the page's hook exists and its first frame is drawn. */
 export async function waitForLesson(page: Page, timeoutMs = 20_000): Promise<void> {
@@ -177,11 +159,11 @@ export async function hashes(page: Page): Promise<Record<string, string>> {
 }
 
 export async function snapshots(page: Page): Promise<Record<string, Snap>> {
-  return page.evaluate(() => window.__lesson!.snapshot());
+  return page.evaluate(() => window.__lesson!.snapshot() as Record<string, Snap>);
 }
 
 export async function params(page: Page): Promise<Params> {
-  return page.evaluate(() => window.__lesson!.params);
+  return page.evaluate(() => window.__lesson!.params as Params);
 }
 
 export async function schemaOf(page: Page): Promise<Schema> {

@@ -253,7 +253,17 @@ export function expectationFor(schema: Schema, figures: readonly string[], searc
   return { notice: reasons.length > 0, quiet: reasons.length === 0 && !unsure, values, embed, reasons };
 }
 
-const enc = encodeURIComponent;
+/**
+ * encodeURIComponent, except that a lone surrogate (which it refuses) becomes
+ * the bytes of an invalid UTF-8 sequence, as a hand-made link could carry.
+ */
+export function enc(s: string): string {
+  try {
+    return encodeURIComponent(s);
+  } catch {
+    return encodeURIComponent(s.replace(/[\ud800-\udfff]/gu, '\ufffd')).replace(/%EF%BF%BD/g, '%ED%A0%80');
+  }
+}
 
 /** Literal query strings that stress the parser itself (not encoded by us). */
 const RAW_QUERIES: readonly string[] = ['?', '?&&&', '?===', '?%', '?%zz=1', '?a=%E0%A4%A', '?=', '?&=&', '?%00=%00', '?+=+'];

@@ -3,17 +3,23 @@
  * `npm run test:e2e`: the end-to-end run in one command.
  *
  *   1. find (or install) a Chromium           scripts/find-chromium.mjs
- *   2. build the site                          vite build → dist/ (relative base)
- *   3. serve dist/ under /course/ on a free localhost port   scripts/serve.mjs
+ *   2. build the site                          vite build (relative base), see below
+ *   3. serve it under /course/ on a free localhost port      scripts/serve.mjs
  *   4. npx playwright test                     with E2E_BASE_URL and CHROMIUM_PATH set
  *
  * Exits with Playwright's exit code. Extra arguments go to Playwright, e.g.
  * `npm run test:e2e -- e2e/generic.spec.ts -g interpolation`.
- * E2E_SKIP_BUILD=1 (or --no-build) reuses an existing dist/.
+ *
+ * The build goes to a fresh temporary folder of its own (removed afterwards),
+ * not dist/: a `vite build` or another e2e run on the same checkout while the
+ * tests run would otherwise swap the files being served mid-run. Set
+ * E2E_OUT_DIR to build into (and keep) a fixed folder instead; with it,
+ * E2E_SKIP_BUILD=1 (or --no-build) reuses that folder's last build.
  */
 import { spawn } from 'node:child_process';
-import { existsSync } from 'node:fs';
-import { dirname, join } from 'node:path';
+import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { checkWebGL2, findChromium } from './find-chromium.mjs';
 import { serve } from './serve.mjs';
@@ -43,21 +49,27 @@ if (!gl.webgl2) {
   process.exit(1);
 }
 
-if (skipBuild && existsSync(join(root, 'dist', 'index.html'))) {
-  section('e2e: build skipped (reusing dist/)');
+const fixedOut = process.env.E2E_OUT_DIR ? resolve(root, process.env.E2E_OUT_DIR) : null;
+const outDir = fixedOut ?? mkdtempSync(join(tmpdir(), 'course-e2e-'));
+const cleanup = () => {
+  if (!fixedOut) rmSync(outDir, { recursive: true, force: true });
+};
+if (skipBuild && fixedOut && existsSync(join(outDir, 'index.html'))) {
+  section(`e2e: build skipped (reusing ${outDir})`);
 } else {
-  section('e2e: vite build');
+  section(`e2e: vite build → ${outDir}`);
   const { build } = await import('vite');
   try {
-    await build({ root, logLevel: 'warn' });
+    await build({ root, logLevel: 'warn', build: { outDir, emptyOutDir: true } });
   } catch (e) {
     process.stderr.write(`vite build failed: ${e.message ?? e}\n`);
+    cleanup();
     process.exit(1);
   }
 }
 
-section('e2e: serve dist/ under /course/');
-const server = await serve({ root: join(root, 'dist'), base: '/course/', port: 0 });
+section(`e2e: serve ${outDir} under /course/`);
+const server = await serve({ root: outDir, base: '/course/', port: 0 });
 process.stdout.write(`${server.url}\n`);
 
 section('e2e: playwright test');
@@ -70,5 +82,6 @@ process.on('SIGINT', forward('SIGINT'));
 process.on('SIGTERM', forward('SIGTERM'));
 const code = await new Promise((r) => child.on('close', (c, signal) => r(c ?? (signal ? 1 : 0))));
 await server.close();
+cleanup();
 section(`e2e: done, exit code ${code}`);
 process.exit(code);

@@ -12,11 +12,16 @@
  * also opens a page and checks that WebGL2 works (SwiftShader, no GPU).
  */
 import { execFileSync, spawnSync } from 'node:child_process';
-import { accessSync, constants, readFileSync } from 'node:fs';
+import { accessSync, closeSync, constants, openSync, readFileSync, readSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
 
-/** Flags for headless software WebGL2 (SwiftShader through ANGLE) and a quiet, offline browser. */
+/**
+ * Flags for headless software WebGL2 (SwiftShader through ANGLE) and a quiet,
+ * offline browser. --disable-gpu-compositing keeps WebGL on SwiftShader but
+ * composites the page in software: compositing every frame of a large page
+ * through SwiftShader made each page load 3–5× slower on 2 cores.
+ */
 export const CHROMIUM_ARGS = [
   '--use-angle=swiftshader',
   '--enable-unsafe-swiftshader',
@@ -29,6 +34,7 @@ export const CHROMIUM_ARGS = [
   '--disable-quic',
   '--ignore-gpu-blocklist',
   '--enable-webgl',
+  '--disable-gpu-compositing',
 ];
 
 const SYSTEM_PATHS = ['/usr/bin/chromium', '/usr/bin/chromium-browser', '/usr/bin/google-chrome', '/usr/bin/google-chrome-stable'];
@@ -45,18 +51,59 @@ function isExecutable(path) {
   }
 }
 
+/**
+ * The Playwright that runs the tests (@playwright/test), not whatever
+ * playwright-core another package hoisted: each version expects its own
+ * browser build.
+ */
+function playwrightApi() {
+  const require = createRequire(import.meta.url);
+  for (const name of ['@playwright/test', 'playwright', 'playwright-core']) {
+    try {
+      return require(name);
+    } catch {
+      /* try the next */
+    }
+  }
+  return null;
+}
+
 function playwrightBrowser() {
   try {
-    const { chromium } = createRequire(import.meta.url)('playwright-core');
-    const path = chromium.executablePath();
+    const path = playwrightApi()?.chromium.executablePath();
     return isExecutable(path) ? path : null;
   } catch {
     return null;
   }
 }
 
+/**
+ * Debian's /usr/bin/chromium is a shell script that adds flags from
+ * /etc/chromium.d (among them --enable-gpu-rasterization, which sends every
+ * page raster through SwiftShader and makes each load several times slower).
+ * Launch the real binary behind it.
+ */
+const WRAPPED = { '/usr/bin/chromium': '/usr/lib/chromium/chromium', '/usr/bin/chromium-browser': '/usr/lib/chromium-browser/chromium-browser' };
+
+function unwrap(path) {
+  const real = WRAPPED[path];
+  if (!real || !isExecutable(real)) return path;
+  let fd;
+  try {
+    fd = openSync(path, 'r');
+    const head = Buffer.alloc(2);
+    readSync(fd, head, 0, 2, 0);
+    return head.toString('latin1') === '#!' ? real : path;
+  } catch {
+    return path;
+  } finally {
+    if (fd !== undefined) closeSync(fd);
+  }
+}
+
 function systemBrowser() {
-  return SYSTEM_PATHS.find(isExecutable) ?? null;
+  const p = SYSTEM_PATHS.find(isExecutable);
+  return p ? unwrap(p) : null;
 }
 
 function isDebianLike() {
@@ -137,8 +184,9 @@ function noBrowserMessage() {
 
 /** Opens a blank page in the browser and reports whether WebGL2 works, with the renderer string. */
 export async function checkWebGL2(executablePath) {
-  const { chromium } = await import('playwright-core');
-  const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS, headless: true });
+  const api = playwrightApi();
+  if (!api) throw new Error('Playwright is not installed (npm ci)');
+  const browser = await api.chromium.launch({ executablePath, args: CHROMIUM_ARGS, headless: true });
   try {
     const page = await browser.newPage();
     await page.setContent('<canvas width="8" height="8"></canvas>');

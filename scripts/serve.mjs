@@ -84,10 +84,14 @@ export function serve({ root = 'dist', base = '/course/', port = 0, host = '127.
     if (!st?.isFile()) return send(404, 'Not found\n');
 
     const type = MIME[extname(file).toLowerCase()] ?? 'application/octet-stream';
+    // Hashed build assets never change: cache them as a static host would (this
+    // also lets Chromium reuse compiled code across the tests' many page loads).
+    // Pages are revalidated every time.
+    const immutable = /^assets\//.test(rel) && /-[\w-]{8,}\.\w+$/.test(rel);
     res.writeHead(200, {
       'content-type': type,
       'content-length': String(st.size),
-      'cache-control': 'no-store',
+      'cache-control': immutable ? 'public, max-age=31536000, immutable' : 'no-cache',
       'x-content-type-options': 'nosniff',
     });
     if (!quiet) process.stderr.write(`200 ${req.method} ${req.url}\n`);

@@ -556,6 +556,35 @@ export function fromMat3Unchecked(out: Quat, m: ArrayLike<number>): Quat {
 }
 
 /**
+ * The four candidates of Shepperd's method, read off the diagonal of the
+ * rotation matrix m (3×3 column-major), written into out in the quaternion
+ * layout `[4x², 4y², 4z², 4s²]`:
+ *   4s² = 1 + m00 + m11 + m22,   4x² = 1 + m00 − m11 − m22,
+ *   4y² = 1 − m00 + m11 − m22,   4z² = 1 − m00 − m11 + m22.
+ * For a rotation they are ≥ 0 (up to round-off) and sum to 4, so the largest
+ * is ≥ 1. Returns the index (0 x, 1 y, 2 z, 3 s) of the candidate that
+ * {@link fromMat3} and {@link fromMat3Unchecked} take the square root of and
+ * divide by, decided by the same comparisons (ties go to s, then x, then y).
+ * The slides' method uses out[3] (s) and, when it is near zero, out[0] (x),
+ * whatever their size. For teaching and diagnostics; m is not validated.
+ */
+export function shepperdCandidates(out: Quat, m: ArrayLike<number>): number {
+  const m00 = m[0];
+  const m11 = m[4];
+  const m22 = m[8];
+  const trace = m00 + m11 + m22;
+  out[0] = 1 + m00 - m11 - m22;
+  out[1] = 1 - m00 + m11 - m22;
+  out[2] = 1 - m00 - m11 + m22;
+  out[3] = 1 + trace;
+  // The branch order of fromMat3: s, then x, then y, else z.
+  if (trace >= m00 && trace >= m11 && trace >= m22) return 3;
+  if (m00 >= m11 && m00 >= m22) return 0;
+  if (m11 >= m22) return 1;
+  return 2;
+}
+
+/**
  * Unit quaternion of the rotation matrix m (3×3 column-major), robust for
  * every rotation including half-turns about any axis: Shepperd's method
  * computes the largest of the candidates 4s², 4x², 4y², 4z² from the

@@ -471,3 +471,45 @@ export function arcPlaneCoords(
   out2[1] = qx * ex + qy * ey + qz * ez + qw * ew;
   return out2;
 }
+
+/**
+ * The numerical branches of {@link slerp} (for 0 < t < 1; at t = 0 and t = 1
+ * it returns the end points exactly, whatever the branch):
+ * - 'great-arc': the slides' formula with sin ω in the denominator;
+ * - 'nlerp-fallback': a·b > 1 − {@link SLERP_NLERP_THRESHOLD} after the
+ *   shortest-path flip (ω < ≈ 1.41e-3 rad, a rotation under ≈ 0.16°): nlerp;
+ * - 'near-antipodal': a·b < −1 + {@link SLERP_NLERP_THRESHOLD} (only without
+ *   shortestPath): cos(tω) a + sin(tω) e1, e1 the unit component of b
+ *   orthogonal to a;
+ * - 'antipodal': as 'near-antipodal' but a = −b within
+ *   {@link PARALLEL_EPSILON}: the arc is not unique and slerp uses the
+ *   documented e1 = a·k (a full turn about a's local z axis).
+ */
+export type SlerpBranch = 'great-arc' | 'nlerp-fallback' | 'near-antipodal' | 'antipodal';
+
+/**
+ * Which branch {@link slerp}(out, a, b, t, shortestPath) takes for unit a, b
+ * and 0 < t < 1 (see {@link SlerpBranch}), decided by the same tests on the
+ * same numbers as slerp: the 4D dot a·b, negated when shortestPath and
+ * a·b < 0, clamped to [−1, 1]; for the antipodal case, the length of the
+ * component of b orthogonal to a. For the lesson's readout. Allocates nothing.
+ */
+export function slerpBranch(a: ArrayLike<number>, b: ArrayLike<number>, shortestPath = true): SlerpBranch {
+  const ax = a[0];
+  const ay = a[1];
+  const az = a[2];
+  const aw = a[3];
+  let d = ax * b[0] + ay * b[1] + az * b[2] + aw * b[3];
+  // Shorter arc: slerp uses −b, whose dot with a is −d (and never antipodal).
+  if (shortestPath && d < 0) d = -d;
+  if (d > 1) d = 1;
+  else if (d < -1) d = -1;
+  if (d > 1 - SLERP_NLERP_THRESHOLD) return 'nlerp-fallback';
+  if (d >= SLERP_NLERP_THRESHOLD - 1) return 'great-arc';
+  // Nearly antipodal (only reachable without the flip, so b is used as given).
+  const ex = b[0] - d * ax;
+  const ey = b[1] - d * ay;
+  const ez = b[2] - d * az;
+  const ew = b[3] - d * aw;
+  return Math.sqrt(ex * ex + ey * ey + ez * ez + ew * ew) > PARALLEL_EPSILON ? 'near-antipodal' : 'antipodal';
+}

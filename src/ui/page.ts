@@ -249,14 +249,39 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     return value;
   }
 
+  /** While the clock plays, readouts (DOM text) refresh at most this often. */
+  const READOUT_INTERVAL_MS = 100;
+  let lastReadouts = 0;
+
   function refresh(onlyClock: boolean) {
+    const now = performance.now();
+    const readouts = !onlyClock || now - lastReadouts >= READOUT_INTERVAL_MS;
+    if (readouts) lastReadouts = now;
     for (const f of figures) {
       f.scene?.update(values);
       f.stage?.invalidate();
       for (const p of f.plots) p.update(values, !onlyClock);
-      if (f.readouts && f.def.readouts) writeReadouts(f.readouts, f.def.readouts(values));
+      if (readouts && f.readouts && f.def.readouts) writeReadouts(f.readouts, f.def.readouts(values));
     }
-    showActiveRows();
+    if (!onlyClock) showActiveRows();
+  }
+
+  /** Rewrites readout text in place; nodes are made only when the list changes length. */
+  function writeReadouts(dl: HTMLElement, items: { label: string; value: string; emphasis?: boolean }[]) {
+    if (dl.childElementCount !== items.length) {
+      dl.replaceChildren(...items.map(() => {
+        const wrap = el('div', { class: 'readout' });
+        wrap.append(el('dt'), el('dd'));
+        return wrap;
+      }));
+    }
+    items.forEach((it, i) => {
+      const wrap = dl.children[i] as HTMLElement;
+      const [dt, dd] = wrap.children as unknown as [HTMLElement, HTMLElement];
+      if (dt.textContent !== it.label) dt.textContent = it.label;
+      if (dd.textContent !== it.value) dd.textContent = it.value;
+      wrap.classList.toggle('emphasis', Boolean(it.emphasis));
+    });
   }
 
   /** Hides the rows of point lists that the current state does not use (e.g. attractors above the degree). */
@@ -268,15 +293,11 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     }
   }
 
-  function writeReadouts(dl: HTMLElement, items: { label: string; value: string; emphasis?: boolean }[]) {
-    const nodes: HTMLElement[] = [];
-    for (const it of items) {
-      const wrap = el('div', { class: it.emphasis ? 'readout emphasis' : 'readout' });
-      wrap.append(el('dt', {}, it.label), el('dd', {}, it.value));
-      nodes.push(wrap);
-    }
-    dl.replaceChildren(...nodes);
-  }
+  // On pause, the readouts catch up with the last frame.
+  clock.changed.add(() => {
+    if (clock.playing) return;
+    for (const f of figures) if (f.readouts && f.def.readouts) writeReadouts(f.readouts, f.def.readouts(values));
+  });
 
   // The clock parameter advances while playing.
   if (lesson.clock) {

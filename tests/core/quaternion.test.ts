@@ -758,6 +758,55 @@ describe('fromMat3 (Shepperd)', () => {
   });
 });
 
+describe('shepperdCandidates', () => {
+  it('identity: only 4s² = 4, index 3 (s)', () => {
+    const out = [9, 9, 9, 9];
+    expect(Q.shepperdCandidates(out, [1, 0, 0, 0, 1, 0, 0, 0, 1])).toBe(3);
+    expect(out).toEqual([0, 0, 0, 4]);
+  });
+  it('exact half-turns about x, y, z pick x, y, z', () => {
+    const out = Q.create();
+    expect(Q.shepperdCandidates(out, [1, 0, 0, 0, -1, 0, 0, 0, -1])).toBe(0);
+    expectClose(out, [4, 0, 0, 0], 0);
+    expect(Q.shepperdCandidates(out, [-1, 0, 0, 0, 1, 0, 0, 0, -1])).toBe(1);
+    expectClose(out, [0, 4, 0, 0], 0);
+    expect(Q.shepperdCandidates(out, [-1, 0, 0, 0, -1, 0, 0, 0, 1])).toBe(2);
+    expectClose(out, [0, 0, 4, 0], 0);
+  });
+  it('ties go to s, then x, then y: half-turn about (1,1,1) picks x', () => {
+    const m = Q.toMat3(new Float64Array(9), halfTurn([1, 1, 1]));
+    const out = Q.create();
+    expect(Q.shepperdCandidates(out, m)).toBe(0);
+    expectClose(out, [4 / 3, 4 / 3, 4 / 3, 0], EPS64);
+  });
+  it(`property (seed ${SEED}): candidates are 4q_i², sum to 4; the chosen one is the largest and ≥ 1`, () => {
+    fc.assert(
+      fc.property(unitQuat, (q) => {
+        const m = Q.toMat3(new Float64Array(9), q);
+        const out = Q.create();
+        const k = Q.shepperdCandidates(out, m);
+        expectClose(out, [4 * q[0] * q[0], 4 * q[1] * q[1], 4 * q[2] * q[2], 4 * q[3] * q[3]], EPS64);
+        expect(Math.abs(out[0] + out[1] + out[2] + out[3] - 4)).toBeLessThan(EPS64);
+        expect(out[k]).toBeGreaterThanOrEqual(1 - EPS64);
+        for (let i = 0; i < 4; i++) expect(out[k]).toBeGreaterThanOrEqual(out[i] - EPS64);
+        // fromMat3 divides by the chosen component, so it is the one ≥ ½ in the result.
+        expect(Math.abs(Q.fromMat3(Q.create(), m)[k])).toBeGreaterThanOrEqual(0.5 - EPS64);
+      }),
+      FC_PARAMS,
+    );
+  });
+  it('does not modify m; plain array out is returned through its index', () => {
+    const m = Array.from(Q.toMat3(new Float64Array(9), randomUnitQuat()));
+    const m0 = m.slice();
+    const out: number[] = [0, 0, 0, 0];
+    const k = Q.shepperdCandidates(out, m);
+    expect(k).toBeGreaterThanOrEqual(0);
+    expect(k).toBeLessThanOrEqual(3);
+    expect(m).toEqual(m0);
+    expect(out.every((c) => Number.isFinite(c))).toBe(true);
+  });
+});
+
 describe('fromMat3Slides (the slides’ flawed method, kept for teaching)', () => {
   it('agrees with fromMat3 for an ordinary rotation', () => {
     const q = Q.fromAxisAngle(Q.create(), [1, 2, 3], 1.1);

@@ -14,6 +14,7 @@ import {
   nlerp,
   quatNormAt,
   slerp,
+  slerpBranch,
   slerpOmega,
   type InterpolationMethod,
 } from '../../src/core/slerp';
@@ -564,5 +565,94 @@ describe('arcPlaneCoords', () => {
       }),
       FC_PARAMS,
     );
+  });
+});
+
+describe('slerpBranch', () => {
+  const axis = [0.36, -0.48, 0.8];
+  const rot = (deg: number) => Q.fromAxisAngle(Q.create(), axis, (deg * Math.PI) / 180);
+  it('fixed cases: the lesson’s examples and the thresholds', () => {
+    const id = Q.fromValues(0, 0, 0, 1);
+    expect(slerpBranch(id, id)).toBe('nlerp-fallback');
+    expect(slerpBranch(id, rot(90))).toBe('great-arc');
+    expect(slerpBranch(id, rot(170))).toBe('great-arc');
+    // Rotations under ≈ 0.162° (ω < ≈ 0.081°) fall back to nlerp.
+    expect(slerpBranch(id, rot(0.1))).toBe('nlerp-fallback');
+    expect(slerpBranch(id, rot(0.2))).toBe('great-arc');
+    // 360° is −identity: with the flip it is q0 itself, without it the antipode.
+    expect(slerpBranch(id, rot(360))).toBe('nlerp-fallback');
+    expect(slerpBranch(id, rot(360), false)).toBe('antipodal');
+    expect(slerpBranch(id, rot(359.9), false)).toBe('near-antipodal');
+    expect(slerpBranch(id, rot(359.9), true)).toBe('nlerp-fallback');
+    expect(slerpBranch(id, rot(300), false)).toBe('great-arc');
+  });
+  it('agrees with the threshold constant at the boundary', () => {
+    const id = [0, 0, 0, 1];
+    const w = Math.acos(1 - SLERP_NLERP_THRESHOLD);
+    expect(slerpBranch(id, [Math.sin(w * 0.999), 0, 0, Math.cos(w * 0.999)])).toBe('nlerp-fallback');
+    expect(slerpBranch(id, [Math.sin(w * 1.001), 0, 0, Math.cos(w * 1.001)])).toBe('great-arc');
+  });
+  it('does not modify its inputs', () => {
+    const a = randomUnitQuat();
+    const b = randomUnitQuat();
+    const a0 = Array.from(a), b0 = Array.from(b);
+    slerpBranch(a, b, false);
+    expect(Array.from(a)).toEqual(a0);
+    expect(Array.from(b)).toEqual(b0);
+  });
+  // Pairs b = a · r(n, θ) with θ log-uniform around the thresholds, either sign of b.
+  const nearPair = fc
+    .tuple(unitQuat, unitQuat, fc.double({ min: -8, max: 0, noNaN: true }), fc.boolean(), fc.boolean())
+    .map(([a, n, e, far, flip]) => {
+      const theta = far ? 2 * Math.PI - 10 ** e : 10 ** e;
+      const b = Q.multiply(Q.create(), a, Q.fromAxisAngle(Q.create(), [n[0], n[1], n[2]], theta));
+      return [a, flip ? neg(b) : b] as const;
+    });
+  it(`property (seed ${SEED}): the branch named is the computation slerp does`, () => {
+    fc.assert(
+      fc.property(fc.oneof(nearPair, fc.tuple(unitQuat, unitQuat)), fc.double({ min: 0.01, max: 0.99, noNaN: true }), fc.boolean(), ([a, b], t, sp) => {
+        const out = slerp(Q.create(), a, b, t, sp);
+        const branch = slerpBranch(a, b, sp);
+        const sigma = sp && Q.dot(a, b) < 0 ? -1 : 1;
+        const bb = sigma < 0 ? neg(b) : b;
+        switch (branch) {
+          case 'nlerp-fallback':
+            // Exactly the same numbers as nlerp.
+            expect(Array.from(out)).toEqual(Array.from(nlerp(Q.create(), a, b, t, sp)));
+            break;
+          case 'great-arc': {
+            const w = Math.acos(Math.min(1, Math.max(-1, Q.dot(a, bb))));
+            const k0 = Math.sin((1 - t) * w) / Math.sin(w);
+            const k1 = Math.sin(t * w) / Math.sin(w);
+            expectClose(out, [0, 1, 2, 3].map((i) => k0 * a[i] + k1 * bb[i]), 1e-7);
+            break;
+          }
+          case 'near-antipodal':
+          case 'antipodal': {
+            expect(sp).toBe(false);
+            expect(Q.dot(a, b)).toBeLessThan(SLERP_NLERP_THRESHOLD - 1 + 1e-15);
+            // On the unit sphere, in the plane arcPlaneCoords uses, at angle tω.
+            expect(Math.abs(Q.norm(out) - 1)).toBeLessThan(EPS64);
+            const c = arcPlaneCoords(new Float64Array(2), a, b, out);
+            const w = branch === 'antipodal' ? Math.PI : slerpOmega(a, b, false);
+            expectClose(c, [Math.cos(t * w), Math.sin(t * w)], 1e-6);
+            if (branch === 'antipodal') expect(rotDiff(b, neg(a))).toBeLessThan(1e-8);
+            break;
+          }
+        }
+      }),
+      FC_PARAMS,
+    );
+  });
+  it(`property (seed ${SEED}): every branch is reached by the near pairs`, () => {
+    const seen = new Set<string>();
+    fc.assert(
+      fc.property(nearPair, fc.boolean(), ([a, b], sp) => {
+        seen.add(slerpBranch(a, b, sp));
+      }),
+      { ...FC_PARAMS, numRuns: 400 },
+    );
+    seen.add(slerpBranch([0, 0, 0, 1], [0, 0, 0, -1], false));
+    expect([...seen].sort()).toEqual(['antipodal', 'great-arc', 'near-antipodal', 'nlerp-fallback']);
   });
 });

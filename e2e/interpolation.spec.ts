@@ -1,0 +1,78 @@
+/**
+ * What is special about the interpolation lesson: speed is flat only with
+ * arc length on, coincident key times are a jump, the degree shows only its
+ * attractors, the arm shrinks only when its endpoint is interpolated, and
+ * keyframes can be dragged on the canvas.
+ */
+import { expect, openLesson, params, test } from './helpers';
+
+const LESSON = 'lessons/interpolation/';
+
+/** The min and max speed the arc-length plot's text alternative reports. */
+async function speedRange(page: import('@playwright/test').Page): Promise<[number, number]> {
+  const text = await page.locator('[data-plot="arc-speed"] .plot-summary').textContent();
+  const nums = (text ?? '').match(/-?\d+\.\d+/g)?.map(Number) ?? [];
+  expect(nums.length, `plot summary "${text}"`).toBeGreaterThanOrEqual(2);
+  return [nums[0], nums[1]];
+}
+
+test('speed is flat only when moving by arc length', async ({ page }) => {
+  await openLesson(page, `${LESSON}?samples=200`);
+  const [lo, hi] = await speedRange(page);
+  expect((hi - lo) / hi).toBeGreaterThan(0.3);
+  await page.evaluate(() => window.__lesson!.setParam('constantSpeed', true));
+  const [lo2, hi2] = await speedRange(page);
+  expect((hi2 - lo2) / hi2).toBeLessThan(0.05);
+});
+
+test('coincident key times are a jump, not an error', async ({ page, guard }) => {
+  await openLesson(page, `${LESSON}?keys=0,0,0;0.5,-0.5,0.5;0.5,0.5,-0.5;1,0,0&t=0.5`);
+  expect(await page.locator('.notice').count()).toBe(0);
+  // At the shared time the later key holds.
+  await expect(page.locator('#figure-keyframes .readout dd').first()).toHaveText('(0.50, -0.50)');
+  await page.evaluate(() => window.__lesson!.setParam('t', 0.499));
+  await expect(page.locator('#figure-keyframes .readout dd').first()).toHaveText('(-0.50, 0.50)');
+  guard.expectClean();
+});
+
+test('the degree shows only the attractors it uses', async ({ page }) => {
+  await openLesson(page, `${LESSON}?degree=2`);
+  const rows = page.locator('#figure-bezier .points-row');
+  await expect(rows).toHaveCount(7);
+  await expect(page.locator('#figure-bezier .points-row:visible')).toHaveCount(3);
+  await page.evaluate(() => window.__lesson!.setParam('degree', 5));
+  await expect(page.locator('#figure-bezier .points-row:visible')).toHaveCount(6);
+});
+
+test('interpolating the endpoint shrinks the arm; the angle does not', async ({ page }) => {
+  await openLesson(page, `${LESSON}?armFrom=0&armTo=180&t=0.5`);
+  const length = page.locator('#figure-arm .readout dd');
+  await expect(length).toHaveText('0.00');
+  await expect(page.locator('#figure-arm .readout')).toHaveClass(/emphasis/);
+  await page.evaluate(() => window.__lesson!.setParam('armMode', 'angle'));
+  await expect(length).toHaveText('1.00');
+});
+
+test('a keyframe dragged on the canvas moves, and the URL keeps it', async ({ page }) => {
+  await openLesson(page, LESSON);
+  const before = (await params(page)).keys as number[][];
+  const canvas = page.locator('#figure-keyframes canvas');
+  const box = (await canvas.boundingBox())!;
+  // Key 2 in world coordinates → pixels of the space view (top part of the canvas).
+  const spot = await page.evaluate(() => {
+    const c = document.querySelector('#figure-keyframes canvas')!.getBoundingClientRect();
+    const th = Math.round(Math.min(90, Math.max(56, c.height * 0.2)));
+    const h = c.height - th;
+    const upp = Math.max(2.2 / c.width, 2.2 / h);
+    const k = window.__lesson!.params.keys as number[][];
+    return { x: c.width / 2 + k[1][1] / upp, y: h / 2 - k[1][2] / upp };
+  });
+  await page.mouse.move(box.x + spot.x, box.y + spot.y);
+  await page.mouse.down();
+  await page.mouse.move(box.x + spot.x + 40, box.y + spot.y + 30, { steps: 4 });
+  await page.mouse.up();
+  const after = (await params(page)).keys as number[][];
+  expect(after[1][1]).toBeGreaterThan(before[1][1] + 0.05);
+  expect(after[1][2]).toBeLessThan(before[1][2] - 0.05);
+  await expect.poll(() => page.evaluate(() => location.search)).toContain('keys=');
+});

@@ -1,0 +1,190 @@
+/**
+ * Euler angles and gimbal lock: the schema (every control, its range and
+ * default) and the wiring of the two figures. The math is in
+ * src/core/euler.ts (and quaternion.ts, slerp.ts for the comparison).
+ */
+import { degreesOfFreedom, EULER_SEQUENCES, eulerToQuat, lockedAxisPair, type EulerSequence } from '../../src/core/euler';
+import { angleBetween, toAxisAngle } from '../../src/core/quaternion';
+import { css } from '../../src/render/theme';
+import { defineLesson } from '../../src/ui/lesson';
+import type { ParamValues } from '../../src/ui/params';
+import {
+  angleSlotOfRing,
+  appliedAngles,
+  axisLetterOfRing,
+  DEG,
+  endAngles,
+  eulerOrientationAt,
+  sequenceOf,
+  setAngles,
+  slerpOrientationAt,
+  startAngles,
+  totalTurn,
+} from './model';
+import { createGimbalScene } from './scene-gimbal';
+import { createPathsScene, EULER_COLOR, SLERP_COLOR } from './scene-paths';
+
+/** The select's options: all twelve sequences, SciPy spelling (lowercase fixed axes, uppercase moving axes). */
+const sequenceOptions: Record<string, string> = {};
+for (const s of EULER_SEQUENCES) {
+  sequenceOptions[s] = s === s.toLowerCase() ? `${s} · fixed axes (extrinsic)` : `${s} · moving axes (intrinsic)`;
+}
+
+const angle = (label: string, min: number, max: number, def: number) =>
+  ({ type: 'range', label, min, max, step: 1, default: def, unit: '°' }) as const;
+
+const params = {
+  seq: { type: 'select', label: 'Rotation order', options: sequenceOptions, default: 'xyz' },
+  a1: angle('First angle', -180, 180, 30),
+  a2: angle('Middle angle (lock at ±90°)', -90, 90, 35),
+  a3: angle('Third angle', -180, 180, 25),
+  comp: angle('Compensation δ', -90, 90, 0),
+  t: { type: 'range', label: 'Time t', min: 0, max: 1, step: 0.001, default: 0.5, digits: 2 },
+  from1: angle('Start: first angle', -180, 180, 0),
+  from2: angle('Start: middle angle', -90, 90, 0),
+  from3: angle('Start: third angle', -180, 180, 0),
+  to1: angle('End: first angle', -180, 180, 120),
+  to2: angle('End: middle angle', -90, 90, 60),
+  to3: angle('End: third angle', -180, 180, 150),
+  fin: { type: 'checkbox', label: 'Also trace the fin (shows the twist)', default: false },
+} as const;
+
+type P = ParamValues<typeof params>;
+
+// Scratch for the readouts and plots (they run on every change, also while the clock plays).
+const sA = new Float64Array(3);
+const sB = new Float64Array(3);
+const sQ = new Float64Array(4);
+const sR = new Float64Array(4);
+const sAxis = new Float64Array(3);
+
+const deg = (rad: number, digits = 0) => `${(rad / DEG).toFixed(digits)}°`;
+const num = (x: number) => (Math.abs(x) < 0.005 ? 0 : x).toFixed(2);
+
+function ringOrder(seq: EulerSequence): string {
+  return ([0, 1, 2] as const).map((n) => `${axisLetterOfRing(seq, n)} (${angleSlotOfRing(seq, n) + 1}${['st', 'nd', 'rd'][angleSlotOfRing(seq, n)]})`).join(' · ');
+}
+
+const PLOT_SAMPLES = 201;
+const tAxis = Float64Array.from({ length: PLOT_SAMPLES }, (_, i) => i / (PLOT_SAMPLES - 1));
+
+/** Angular speed (degrees per unit t) by central differences of sampled orientations: honest about what the figure shows. */
+function angularSpeeds(p: P): { euler: Float64Array; slerp: Float64Array } {
+  const seq = sequenceOf(p);
+  startAngles(sA, p);
+  endAngles(sB, p);
+  const out = { euler: new Float64Array(PLOT_SAMPLES), slerp: new Float64Array(PLOT_SAMPLES) };
+  const h = 1e-3;
+  for (const method of ['euler', 'slerp'] as const) {
+    const at = method === 'euler' ? eulerOrientationAt : slerpOrientationAt;
+    for (let i = 0; i < PLOT_SAMPLES; i++) {
+      const ta = Math.max(0, tAxis[i] - h);
+      const tb = Math.min(1, tAxis[i] + h);
+      at(sQ, sA, sB, seq, ta);
+      at(sR, sA, sB, seq, tb);
+      out[method][i] = angleBetween(sQ, sR) / (tb - ta) / DEG;
+    }
+  }
+  return out;
+}
+
+export default defineLesson({
+  id: 'gimbal-lock',
+  params,
+  clock: { param: 't', duration: 4 },
+  figures: {
+    gimbal: {
+      title: 'A gimbal built from three Euler angles',
+      description:
+        'Three nested rings carry an object: the outer ring turns on a fixed base, the middle ring inside it, the inner ring inside that, each about its own axis, in the chosen rotation order. ' +
+        'When the middle angle reaches plus or minus 90 degrees the outer and inner axes line up (gimbal lock) and only two degrees of freedom remain; ' +
+        'then the compensation δ, which turns the first and third angles by opposite amounts, moves the rings but not the object.',
+      controls: ['seq', 'a1', 'a2', 'a3', 'comp'],
+      scene: createGimbalScene,
+      readouts: (p) => {
+        const seq = sequenceOf(p);
+        appliedAngles(sA, p);
+        setAngles(sB, p);
+        const dof = degreesOfFreedom(sA, seq);
+        const pair = lockedAxisPair(sA, seq);
+        eulerToQuat(sQ, sA, seq);
+        eulerToQuat(sR, sB, seq);
+        const moved = angleBetween(sQ, sR);
+        const theta = toAxisAngle(sAxis, sQ);
+        // Report the turn as at most 180° (q and −q are the same rotation).
+        const flip = theta > Math.PI;
+        const turn = flip ? 2 * Math.PI - theta : theta;
+        const s = flip ? -1 : 1;
+        return [
+          { label: 'degrees of freedom', value: String(dof), emphasis: dof === 2 },
+          { label: 'rings, outer → inner', value: ringOrder(seq) },
+          {
+            label: 'axes that coincide',
+            value: pair ? `${seq[pair[0]].toLowerCase()} (outer) and ${seq[pair[1]].toLowerCase()} (inner)` : 'none',
+            emphasis: pair !== null,
+          },
+          {
+            label: 'the same as one turn',
+            value: turn < 1e-9 ? 'none (identity)' : `${deg(turn, 1)} about (${num(s * sAxis[0])}, ${num(s * sAxis[1])}, ${num(s * sAxis[2])})`,
+          },
+          { label: 'δ moved the object by', value: deg(moved, 1) },
+        ];
+      },
+    },
+    paths: {
+      title: 'Interpolating Euler angles against slerp',
+      description:
+        'Two views of the same motion from a start to an end orientation. Left: the three Euler angles are interpolated each on its own; right: slerp interpolates the orientation along the shortest great arc. ' +
+        'On a guide sphere, dots at equal steps of time trace the path of the object’s nose; the Euler path bends away from the great arc and its dots are unevenly spaced, the slerp path is a great arc with even dots.',
+      controls: ['t', 'seq', 'from1', 'from2', 'from3', 'to1', 'to2', 'to3', 'fin'],
+      scene: createPathsScene,
+      plots: [
+        {
+          id: 'angular-speed',
+          title: 'Angular speed against time',
+          x: { label: 'time t' },
+          y: { label: 'speed', unit: '°/t' },
+          series: [
+            { label: 'Euler angles', color: css(EULER_COLOR) },
+            { label: 'slerp', color: css(SLERP_COLOR), dash: true },
+          ],
+          data: (p) => {
+            const s = angularSpeeds(p);
+            return { x: tAxis, y: [s.euler, s.slerp] };
+          },
+          cursor: (p) => p.t,
+          summary: (_, d) => {
+            const e = Array.from(d.y[0]);
+            const sl = Array.from(d.y[1]);
+            const lo = Math.min(...e);
+            const hi = Math.max(...e);
+            const s0 = sl[0].toFixed(0);
+            if (hi < 0.5 && sl[0] < 0.5) return 'Start and end are the same orientation: neither method turns the object.';
+            if (e.every((x, i) => Math.abs(x - sl[i]) < 0.5)) return `Both turn at a constant ${s0} degrees per unit of time: here the Euler angles happen to turn about one fixed axis too.`;
+            return hi - lo < 1
+              ? `Interpolating the angles, the object turns at a steady ${lo.toFixed(0)} degrees per unit of time, but about an axis that wanders; slerp turns at a constant ${s0} about one axis.`
+              : `Interpolating the angles, the object turns between ${lo.toFixed(0)} and ${hi.toFixed(0)} degrees per unit of time; slerp turns at a constant ${s0}.`;
+          },
+        },
+      ],
+      readouts: (p) => {
+        const seq = sequenceOf(p);
+        startAngles(sA, p);
+        endAngles(sB, p);
+        eulerToQuat(sQ, sA, seq);
+        eulerToQuat(sR, sB, seq);
+        const between = angleBetween(sQ, sR);
+        const eulerTurn = totalTurn('euler', sA, sB, seq, 240);
+        eulerOrientationAt(sQ, sA, sB, seq, p.t);
+        slerpOrientationAt(sR, sA, sB, seq, p.t);
+        const apart = angleBetween(sQ, sR);
+        return [
+          { label: 'start → end (one turn)', value: deg(between, 1) },
+          { label: 'Euler path turns in all', value: deg(eulerTurn, 1), emphasis: eulerTurn > between + 0.5 * DEG },
+          { label: 'slerp turns in all', value: deg(totalTurn('slerp', sA, sB, seq, 240), 1) },
+          { label: 'the two objects now differ by', value: deg(apart, 1) },
+        ];
+      },
+    },
+  },
+});

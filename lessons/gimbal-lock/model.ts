@@ -1,0 +1,176 @@
+/**
+ * Glue between the lesson's parameters (degrees, a sequence name) and the
+ * core functions of src/core/euler.ts (radians). No rotation math of its own:
+ * every orientation below comes from eulerToQuat, lockCompensation, slerp or
+ * rotatePoint. Everything writes into `out` arrays (no allocation).
+ */
+import {
+  eulerToQuat,
+  interpolateEuler,
+  isEulerSequence,
+  lockCompensation,
+  parseSequence,
+  type EulerSequence,
+} from '../../src/core/euler';
+import { angleBetween, conjugate, multiply, toAxisAngle } from '../../src/core/quaternion';
+import { slerp } from '../../src/core/slerp';
+
+export const DEG = Math.PI / 180;
+
+/** The rotation order from the select (the schema only allows the twelve; 'xyz' is a safe fallback). */
+export function sequenceOf(p: { seq: string }): EulerSequence {
+  return isEulerSequence(p.seq) ? p.seq : 'xyz';
+}
+
+export interface GimbalParams {
+  seq: string;
+  a1: number;
+  a2: number;
+  a3: number;
+  comp: number;
+}
+
+export interface PathParams {
+  seq: string;
+  from1: number;
+  from2: number;
+  from3: number;
+  to1: number;
+  to2: number;
+  to3: number;
+}
+
+/** The three angles set on the sliders, in radians. */
+export function setAngles(out: Float64Array, p: GimbalParams): Float64Array {
+  out[0] = p.a1 * DEG;
+  out[1] = p.a2 * DEG;
+  out[2] = p.a3 * DEG;
+  return out;
+}
+
+/** The angles the rig actually turns to: the slider angles with the compensation δ applied (lockCompensation). */
+export function appliedAngles(out: Float64Array, p: GimbalParams): Float64Array {
+  setAngles(out, p);
+  lockCompensation(out, out, sequenceOf(p), p.comp * DEG);
+  return out;
+}
+
+export function startAngles(out: Float64Array, p: PathParams): Float64Array {
+  out[0] = p.from1 * DEG;
+  out[1] = p.from2 * DEG;
+  out[2] = p.from3 * DEG;
+  return out;
+}
+
+export function endAngles(out: Float64Array, p: PathParams): Float64Array {
+  out[0] = p.to1 * DEG;
+  out[1] = p.to2 * DEG;
+  out[2] = p.to3 * DEG;
+  return out;
+}
+
+/** Ring 0 is the outer ring (on the base), 1 the middle ring, 2 the inner ring (carrying the object). */
+export type Ring = 0 | 1 | 2;
+
+/**
+ * Which angle slot of the sequence drives ring n (see gimbalAxes): intrinsic
+ * 'IJK' drives the rings outer → inner with angles 0, 1, 2; an extrinsic
+ * sequence is built as the reversed intrinsic one, so outer → inner is 2, 1, 0.
+ */
+export function angleSlotOfRing(seq: EulerSequence, ring: Ring): number {
+  return parseSequence(seq).intrinsic ? ring : 2 - ring;
+}
+
+/** The axis letter of ring n: 'x', 'y' or 'z'. */
+export function axisLetterOfRing(seq: EulerSequence, ring: Ring): string {
+  return 'xyz'[parseSequence(seq).intrinsicAxes[ring]];
+}
+
+const partial = new Float64Array(3);
+
+/**
+ * World orientations (unit quaternions [x, y, z, w]) of the three ring frames
+ * for these angles: the outer ring has turned by its own angle only, the
+ * middle ring by the outer one and its own, the inner ring (and the object)
+ * by all three. Each is eulerToQuat of the angles with the inner slots zeroed,
+ * so in its own frame ring n turns about coordinate axis intrinsicAxes[n].
+ */
+export function ringFrames(
+  outOuter: Float64Array,
+  outMiddle: Float64Array,
+  outInner: Float64Array,
+  angles: ArrayLike<number>,
+  seq: EulerSequence,
+): void {
+  const outerSlot = angleSlotOfRing(seq, 0);
+  partial[0] = 0;
+  partial[1] = 0;
+  partial[2] = 0;
+  partial[outerSlot] = angles[outerSlot];
+  eulerToQuat(outOuter, partial, seq);
+  partial[1] = angles[1];
+  eulerToQuat(outMiddle, partial, seq);
+  eulerToQuat(outInner, angles, seq);
+}
+
+const sA = new Float64Array(3);
+const sQ0 = new Float64Array(4);
+const sQ1 = new Float64Array(4);
+
+/** Orientation at time t of naive Euler interpolation (interpolateEuler, then eulerToQuat). */
+export function eulerOrientationAt(out: Float64Array, a0: ArrayLike<number>, a1: ArrayLike<number>, seq: EulerSequence, t: number): Float64Array {
+  interpolateEuler(sA, a0, a1, t);
+  eulerToQuat(out, sA, seq);
+  return out;
+}
+
+/** Orientation at time t of slerp between the two orientations the triples give. */
+export function slerpOrientationAt(out: Float64Array, a0: ArrayLike<number>, a1: ArrayLike<number>, seq: EulerSequence, t: number): Float64Array {
+  eulerToQuat(sQ0, a0, seq);
+  eulerToQuat(sQ1, a1, seq);
+  slerp(out, sQ0, sQ1, t);
+  return out;
+}
+
+const sP = new Float64Array(4);
+const sR = new Float64Array(4);
+
+/**
+ * Total angle turned (radians) along an interpolation sampled at n + 1 equal
+ * steps of t: the sum of the rotation angles between consecutive samples.
+ * For slerp it equals the angle between the ends; any other path turns more.
+ */
+export function totalTurn(method: 'euler' | 'slerp', a0: ArrayLike<number>, a1: ArrayLike<number>, seq: EulerSequence, n: number): number {
+  const at = method === 'euler' ? eulerOrientationAt : slerpOrientationAt;
+  at(sP, a0, a1, seq, 0);
+  let sum = 0;
+  for (let i = 1; i <= n; i++) {
+    at(sR, a0, a1, seq, i / n);
+    sum += angleBetween(sP, sR);
+    sP.set(sR);
+  }
+  return sum;
+}
+
+const sRel = new Float64Array(4);
+
+/**
+ * The fixed world axis slerp turns about, from the start to the end
+ * orientation: the axis of q1·q0⁻¹ (slerp(q0, q1, t) = (q1 q0⁻¹)^t q0, taking
+ * the shorter way). Writes the unit axis into outAxis and returns the angle
+ * turned (radians, in [0, π]); 0 (axis undefined) when start = end.
+ */
+export function slerpAxis(outAxis: Float64Array, a0: ArrayLike<number>, a1: ArrayLike<number>, seq: EulerSequence): number {
+  eulerToQuat(sQ0, a0, seq);
+  eulerToQuat(sQ1, a1, seq);
+  multiply(sRel, sQ1, conjugate(sRel, sQ0));
+  const theta = toAxisAngle(outAxis, sRel);
+  if (theta > Math.PI) {
+    // The same rotation as 2π − θ about −n: report the shorter turn.
+    outAxis[0] = -outAxis[0];
+    outAxis[1] = -outAxis[1];
+    outAxis[2] = -outAxis[2];
+    return 2 * Math.PI - theta;
+  }
+  return theta;
+}

@@ -1,0 +1,242 @@
+/**
+ * A gimbal of three nested rings built for the chosen rotation order,
+ * carrying an object. The outer ring turns on pins fixed to the base, the
+ * middle ring on pins in the outer ring, the inner ring on pins in the middle
+ * ring; the object sits in the inner ring. At gimbal lock the axes of the
+ * outer and the inner ring line up: both are drawn thick, and labelled.
+ *
+ * A faint copy of the object shows where it was before the compensation δ
+ * was applied: away from lock the two differ, at lock they coincide.
+ */
+import {
+  CylinderGeometry,
+  Group,
+  Mesh,
+  MeshBasicMaterial,
+  MeshLambertMaterial,
+  Quaternion,
+  TorusGeometry,
+  Vector3,
+  type Material,
+  type WebGLRenderer,
+} from 'three';
+import { degreesOfFreedom, eulerToQuat, gimbalAxes, parseSequence } from '../../src/core/euler';
+import { angleBetween } from '../../src/core/quaternion';
+import { disposeObject } from '../../src/render/dispose';
+import { axesArrows, enableOrbit, orientationMarker, View3D } from '../../src/render/gizmos3d';
+import { Labels } from '../../src/render/labels';
+import type { Scene, SceneContext } from '../../src/render/stage';
+import { palette } from '../../src/render/theme';
+import { angleSlotOfRing, appliedAngles, axisLetterOfRing, ringFrames, sequenceOf, setAngles, type GimbalParams, type Ring } from './model';
+
+/** Ring colours, outer → inner (Okabe–Ito: distinct for the common colour-vision deficiencies). */
+export const RING_COLORS: readonly number[] = [palette.blue, palette.green, palette.vermillion];
+const RADII = [1.5, 1.24, 0.98] as const;
+const TUBE = 0.055;
+/** How far past the outer ring the base pins reach. */
+const BASE_REACH = 0.32;
+const AXIS_THIN = 0.012;
+/** At lock: the outer axis, long and thick; the inner axis on it, thicker and shorter (so the two never z-fight). */
+const AXIS_OUTER_LOCKED = 0.028;
+const AXIS_INNER_LOCKED = 0.048;
+const LOCKED_REACH = RADII[0] + BASE_REACH + 0.3;
+const OBJECT_SCALE = 0.52;
+/** Below this angle (radians) the compensated object counts as "not moved". */
+const SAME_ORIENTATION = 1e-6;
+
+const Y = new Vector3(0, 1, 0);
+const Z = new Vector3(0, 0, 1);
+const BASIS = [new Vector3(1, 0, 0), new Vector3(0, 1, 0), new Vector3(0, 0, 1)];
+const ORDINAL = ['1st', '2nd', '3rd'];
+const RING_NAME = ['outer', 'middle', 'inner'];
+/** A generous estimate of a label's width in CSS px (0.8rem text), to keep labels inside the canvas. */
+const labelWidth = (text: string) => 8 + 6.8 * text.length;
+
+interface RingParts {
+  frame: Group;
+  torus: Mesh;
+  /** Thin line through the centre along the ring's own axis (thick at lock for the outer and inner ring). */
+  axis: Mesh;
+  /** Two pins on the ring's axis, from the ring out to its parent (or to the base). */
+  pins: Mesh[];
+}
+
+export function createGimbalScene(ctx: SceneContext<GimbalParams>): Scene<GimbalParams> {
+  const view = new View3D(0.75, 0.42, 6.4);
+  const corner = new View3D(0.75, 0.42, 4.2);
+  const labels = new Labels(ctx.stage.host);
+
+  const rings: RingParts[] = [];
+  for (let n = 0; n < 3; n++) {
+    const color = RING_COLORS[n];
+    const frame = new Group();
+    const torus = new Mesh(new TorusGeometry(RADII[n], TUBE, 8, 56), new MeshLambertMaterial({ color }));
+    const axis = new Mesh(new CylinderGeometry(1, 1, 1, 10), new MeshLambertMaterial({ color }));
+    const pinMaterial = new MeshLambertMaterial({ color });
+    const pins = [0, 1].map(() => new Mesh(new CylinderGeometry(0.035, 0.035, 1, 10), pinMaterial));
+    frame.add(torus, axis, ...pins);
+    view.scene.add(frame);
+    rings.push({ frame, torus, axis, pins });
+  }
+  // The base: two fixed grey posts holding the outer ring's pins.
+  const base = new Group();
+  const posts = [0, 1].map(() => new Mesh(new CylinderGeometry(0.07, 0.07, 1, 12), new MeshLambertMaterial({ color: palette.axis })));
+  base.add(...posts);
+  view.scene.add(base);
+
+  const object = orientationMarker(OBJECT_SCALE);
+  const ghost = orientationMarker(OBJECT_SCALE);
+  ghost.traverse((o) => {
+    const m = (o as Mesh).material as Material | undefined;
+    if (m) {
+      m.transparent = true;
+      m.opacity = 0.3;
+      m.depthWrite = false;
+    }
+  });
+  ghost.renderOrder = 1;
+  // A highlighter stroke along the shared axis at lock.
+  const glow = new Mesh(
+    new CylinderGeometry(1, 1, 1, 16, 1, true),
+    new MeshBasicMaterial({ color: palette.yellow, transparent: true, opacity: 0.6, depthWrite: false }),
+  );
+  glow.renderOrder = 2;
+  view.scene.add(object, ghost, glow);
+  corner.scene.add(axesArrows(1));
+
+  enableOrbit(ctx.stage, [view, corner], () => ctx.stage.invalidate());
+
+  const angles = new Float64Array(3);
+  const original = new Float64Array(3);
+  const qOuter = new Float64Array(4);
+  const qMiddle = new Float64Array(4);
+  const qInner = new Float64Array(4);
+  const qOriginal = new Float64Array(4);
+  const worldAxes = new Float64Array(9);
+  const q3 = new Quaternion();
+  const v = new Vector3();
+  const px = [0, 0];
+  const ringText = ['', '', ''];
+  const shortText = ['', '', ''];
+  let locked = false;
+  let moved = false;
+  let deltaOn = false;
+  let lockText = '';
+  let info = parseSequence('xyz');
+  let w = 0;
+
+  /** Places a cylinder of unit height along local unit axis `dir`, centred at `c`·dir, of radius r and length len. */
+  const placeAlong = (mesh: Mesh, dir: Vector3, c: number, r: number, len: number) => {
+    mesh.quaternion.setFromUnitVectors(Y, dir);
+    mesh.position.copy(dir).multiplyScalar(c);
+    mesh.scale.set(r, len, r);
+  };
+
+  const update = (p: Readonly<GimbalParams>) => {
+    const seq = sequenceOf(p);
+    info = parseSequence(seq);
+    appliedAngles(angles, p);
+    setAngles(original, p);
+    ringFrames(qOuter, qMiddle, qInner, angles, seq);
+    locked = degreesOfFreedom(angles, seq) === 2;
+    gimbalAxes(worldAxes, angles, seq);
+
+    const frames = [qOuter, qMiddle, qInner];
+    for (let n = 0 as Ring; n < 3; n = (n + 1) as Ring) {
+      const r = rings[n];
+      const own = BASIS[info.intrinsicAxes[n]];
+      // Ring planes: the outer ring holds the middle ring's pins, the middle
+      // ring the inner ring's, so ring n lies in the plane of its own axis and
+      // the next one's (the inner ring: its axis and the outer one's).
+      // At zero angles the three rings are mutually perpendicular.
+      const normal = BASIS[info.intrinsicAxes[(n + 2) % 3]];
+      r.torus.quaternion.setFromUnitVectors(Z, normal);
+      const q = frames[n];
+      r.frame.quaternion.set(q[0], q[1], q[2], q[3]);
+      const reach = n === 0 ? RADII[0] + BASE_REACH : RADII[n - 1];
+      if (locked && n === 0) placeAlong(r.axis, own, 0, AXIS_OUTER_LOCKED, 2 * LOCKED_REACH);
+      else if (locked && n === 2) placeAlong(r.axis, own, 0, AXIS_INNER_LOCKED, 2 * (RADII[1] + 0.05));
+      else placeAlong(r.axis, own, 0, AXIS_THIN, 2 * reach);
+      // Pins span from this ring to its parent ring (the outer ring's reach the base posts).
+      const pinIn = RADII[n] - TUBE;
+      const pinOut = n === 0 ? RADII[0] + BASE_REACH * 0.6 : RADII[n - 1] + TUBE;
+      placeAlong(r.pins[0], own, (pinIn + pinOut) / 2, 1, pinOut - pinIn);
+      v.copy(own).negate();
+      placeAlong(r.pins[1], v, (pinIn + pinOut) / 2, 1, pinOut - pinIn);
+      const slot = angleSlotOfRing(seq, n);
+      const value = `${Math.round((angles[slot] * 180) / Math.PI)}°`;
+      ringText[n] = `${RING_NAME[n]}: ${axisLetterOfRing(seq, n)} · ${ORDINAL[slot]} angle ${value}`;
+      shortText[n] = `${axisLetterOfRing(seq, n)} · ${ORDINAL[slot]} ${value}`;
+    }
+    // Base posts along the outer axis (a world axis: it never moves).
+    const outerAxis = BASIS[info.intrinsicAxes[0]];
+    glow.visible = locked;
+    placeAlong(glow, outerAxis, 0, 0.1, 2 * LOCKED_REACH);
+    placeAlong(posts[0], outerAxis, RADII[0] + BASE_REACH * 0.8, 1, BASE_REACH);
+    v.copy(outerAxis).negate();
+    placeAlong(posts[1], v, RADII[0] + BASE_REACH * 0.8, 1, BASE_REACH);
+
+    object.quaternion.set(qInner[0], qInner[1], qInner[2], qInner[3]);
+    // Where the object would be without δ: the faint copy.
+    eulerToQuat(qOriginal, original, seq);
+    ghost.quaternion.set(qOriginal[0], qOriginal[1], qOriginal[2], qOriginal[3]);
+    deltaOn = p.comp !== 0;
+    moved = angleBetween(qInner, qOriginal) > SAME_ORIENTATION;
+    ghost.visible = deltaOn && moved;
+    const iOut = RING_NAME[0], iIn = RING_NAME[2];
+    lockText = `${iOut} ${axisLetterOfRing(seq, 0)} and ${iIn} ${axisLetterOfRing(seq, 2)} axes coincide`;
+  };
+
+  const drawLabels = () => {
+    labels.begin();
+    for (let n = 0; n < 3; n++) {
+      // A point on the ring halfway between its pins and the next ring's pins.
+      const q = rings[n].frame.quaternion;
+      const a = BASIS[info.intrinsicAxes[n]];
+      const b = BASIS[info.intrinsicAxes[(n + 1) % 3]];
+      v.copy(a).add(b).normalize().multiplyScalar(RADII[n] + TUBE).applyQuaternion(q3.copy(q));
+      view.toPixel(px, v);
+      const text = w < 520 ? shortText[n] : ringText[n];
+      labels.add(text, Math.min(px[0] + 6, w - labelWidth(text)), px[1] - 6);
+    }
+    labels.add(locked ? 'gimbal lock: 2 degrees of freedom' : '3 degrees of freedom', view.x + 8, view.y + 8, 'title');
+    if (locked) {
+      v.set(worldAxes[0], worldAxes[1], worldAxes[2]).multiplyScalar(LOCKED_REACH);
+      view.toPixel(px, v);
+      const text = w < 520 ? 'same axis' : lockText;
+      labels.add(text, Math.max(4, Math.min(px[0] + 6, w - labelWidth(text))), Math.max(px[1] - 18, 26));
+    }
+    if (deltaOn) {
+      const still = w < 520 ? 'δ: the object did not move' : 'δ turned the rings; the object did not move';
+      labels.add(moved ? 'faint: the object before δ' : still, view.x + 8, view.y + 26, 'muted');
+    }
+    // Axis names in the corner view.
+    for (let i = 0; i < 3; i++) {
+      v.copy(BASIS[i]).multiplyScalar(1.25);
+      corner.toPixel(px, v);
+      labels.add('xyz'[i], px[0] - 4, px[1] - 7, 'muted');
+    }
+    labels.end();
+  };
+
+  return {
+    update(p) {
+      update(p);
+      if (w > 0) drawLabels();
+    },
+    render(renderer: WebGLRenderer, width: number, height: number) {
+      w = width;
+      view.layout(0, 0, width, height);
+      const s = Math.round(Math.min(width, height) * 0.26);
+      corner.layout(0, height - s, s, s);
+      view.render(renderer, height);
+      corner.render(renderer, height);
+      drawLabels();
+    },
+    dispose() {
+      disposeObject(view.scene);
+      disposeObject(corner.scene);
+      labels.dispose();
+    },
+  };
+}

@@ -1,0 +1,149 @@
+/**
+ * Quaternions: the schema (every control, its range and default) and the
+ * wiring of the four figures. The math is in src/core/quaternion.ts.
+ */
+import { angleBetween, fromAxisAngle, inverse, multiply, norm, rotatePoint, rotationTerms } from '../../src/core/quaternion';
+import { defineLesson } from '../../src/ui/lesson';
+import type { ParamValues } from '../../src/ui/params';
+import {
+  AXIS_LABELS,
+  axisAngleQuat,
+  axisFromAngles,
+  COMPONENT_NAMES,
+  Conversion,
+  CONVERT_AXIS_LABELS,
+  DEG,
+  num,
+  POINT,
+  Products,
+  quat,
+  vec,
+} from './model';
+import './quaternions.css';
+import { createComposeScene } from './scene-compose';
+import { createConvertScene } from './scene-convert';
+import { createProductScene } from './scene-product';
+import { createRotateScene } from './scene-rotate';
+
+const params = {
+  q1Axis: { type: 'select', label: 'Axis of q1', options: AXIS_LABELS, default: 'x' },
+  q1Angle: { type: 'range', label: 'Angle of q1', min: 0, max: 360, step: 1, default: 90, unit: '°' },
+  q1Length: { type: 'range', label: 'Length |q1|', min: 0.5, max: 2, step: 0.05, default: 1, unit: '' },
+  q2Axis: { type: 'select', label: 'Axis of q2', options: AXIS_LABELS, default: 'y' },
+  q2Angle: { type: 'range', label: 'Angle of q2', min: 0, max: 360, step: 1, default: 90, unit: '°' },
+  angle: { type: 'range', label: 'Rotation angle θ', min: 0, max: 360, step: 1, default: 120, unit: '°' },
+  axisAz: { type: 'range', label: 'Axis azimuth', min: -180, max: 180, step: 1, default: 30, unit: '°' },
+  axisEl: { type: 'range', label: 'Axis elevation', min: -90, max: 90, step: 1, default: 55, unit: '°' },
+  progress: {
+    type: 'range',
+    label: 'Progress (step 1, then step 2)',
+    min: 0,
+    max: 2,
+    step: 0.01,
+    default: 2,
+    unit: '',
+  },
+  convAxis: { type: 'select', label: 'Rotation axis', options: CONVERT_AXIS_LABELS, default: 'y' },
+  convAngle: { type: 'range', label: 'Rotation angle', min: 0, max: 360, step: 1, default: 180, unit: '°' },
+} as const;
+
+type P = ParamValues<typeof params>;
+
+/** Whether two quaternions have the same four components (to round-off). */
+function sameComponents(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
+  for (let i = 0; i < 4; i++) if (Math.abs(a[i] - b[i]) > 1e-12) return false;
+  return true;
+}
+
+export default defineLesson({
+  id: 'quaternions',
+  params,
+  clock: { param: 'progress', duration: 5 },
+  figures: {
+    product: {
+      title: 'Two quaternions and their products q1·q2 and q2·q1',
+      description:
+        'Two copies of an object with a nose, a fin and a wing. The left one is rotated by the product q1·q2, the right one by q2·q1, each with the axis of its rotation drawn. Below, bars show the four components s, x, y, z of q1, q2, q1·q2 and q2·q1.',
+      controls: ['q1Axis', 'q1Angle', 'q1Length', 'q2Axis', 'q2Angle'],
+      scene: createProductScene,
+      readouts: (p: P) => {
+        const pr = new Products().update(p);
+        const inv = inverse(new Float64Array(4), pr.q1);
+        const check = multiply(new Float64Array(4), pr.q1, inv);
+        const commute = sameComponents(pr.q12, pr.q21);
+        return [
+          { label: 'q1 (s; x, y, z)', value: quat(pr.q1) },
+          { label: 'q2 (s; x, y, z)', value: quat(pr.q2) },
+          { label: 'q1·q2', value: quat(pr.q12) },
+          { label: 'q2·q1', value: quat(pr.q21) },
+          { label: 'q1·q2 = q2·q1?', value: commute ? 'yes, they commute' : 'no: they differ' },
+          { label: '|q1| |q2| = |q1·q2|', value: `${num(norm(pr.q1))} × ${num(norm(pr.q2))} = ${num(norm(pr.q12))}` },
+          { label: 'q1⁻¹ = q̄1 / |q1|²', value: quat(inv) },
+          { label: 'q1 · q1⁻¹', value: quat(check) },
+        ];
+      },
+    },
+    rotate: {
+      title: 'Rotating a point: p′ = q p q̄ as three vectors',
+      description:
+        'A point p, a rotation axis n through the origin and the rotated point p′. Three arrows placed tip to tail from the origin, the terms (s² − v·v) p, 2 v (v·p) and 2 s (v × p), add up to p′. A circle shows the path of p about the axis and an arc the part this rotation sweeps.',
+      controls: ['angle', 'axisAz', 'axisEl'],
+      scene: createRotateScene,
+      readouts: (p: P) => {
+        const n = axisFromAngles(new Float64Array(3), p.axisAz, p.axisEl);
+        const q = fromAxisAngle(new Float64Array(4), n, p.angle * DEG);
+        const a = new Float64Array(3), b = new Float64Array(3), c = new Float64Array(3);
+        rotationTerms(a, b, c, q, POINT);
+        const r = rotatePoint(new Float64Array(3), q, POINT);
+        return [
+          { label: 'q = (cos θ/2; sin θ/2 n)', value: quat(q) },
+          { label: 'axis n (unit by construction)', value: vec(n) },
+          { label: 'A = (s² − v·v) p', value: vec(a) },
+          { label: 'B = 2 v (v·p)', value: vec(b) },
+          { label: 'C = 2 s (v × p)', value: vec(c) },
+          { label: 'p′ = A + B + C', value: vec(r) },
+          { label: '|p| = |p′|', value: `${num(Math.hypot(POINT[0], POINT[1], POINT[2]))} = ${num(Math.hypot(r[0], r[1], r[2]))}` },
+        ];
+      },
+    },
+    compose: {
+      title: 'Composition: q1 then q2 is q2·q1',
+      description:
+        'Two copies of an object start from the same pose. The left one turns by q1 about its world axis and then by q2 about its world axis, ending at q2·q1; the right one does q2 first, then q1, ending at q1·q2. Faint ghosts show the start and the pose after the first step, and the path of the nose is traced.',
+      controls: ['q1Axis', 'q1Angle', 'q2Axis', 'q2Angle', 'progress'],
+      scene: createComposeScene,
+      readouts: (p: P) => {
+        const q1 = axisAngleQuat(new Float64Array(4), p.q1Axis, p.q1Angle);
+        const q2 = axisAngleQuat(new Float64Array(4), p.q2Axis, p.q2Angle);
+        const q21 = multiply(new Float64Array(4), q2, q1);
+        const q12 = multiply(new Float64Array(4), q1, q2);
+        return [
+          { label: 'left ends at q2·q1', value: quat(q21) },
+          { label: 'right ends at q1·q2', value: quat(q12) },
+          { label: 'the two end poses differ by', value: `${num(angleBetween(q21, q12) / DEG, 1)}°` },
+        ];
+      },
+    },
+    convert: {
+      title: 'Matrix to quaternion: the slides’ method against Shepperd’s',
+      description:
+        'A rotation q is turned into its matrix and back into a quaternion twice. Left, Shepperd’s method, which divides by the largest of four candidates; right, the slides’ method, which divides by s, or by x when s is near zero. Each view shows the input as a ghost and the result as a solid object; a result that is not finite cannot be drawn and the ghost turns red. Below, the matrix and the four candidates.',
+      controls: ['convAxis', 'convAngle'],
+      scene: createConvertScene,
+      readouts: (p: P) => {
+        const c = new Conversion().update(p);
+        const k = c.pick;
+        const slidesBad = c.status !== 'ok';
+        const verdict = slidesBad ? c.slidesProblem() : c.fallback ? 'correct (fallback, x ≠ 0)' : 'correct';
+        return [
+          { label: 'input q (s; x, y, z)', value: quat(c.q) },
+          { label: 'Shepperd', value: quat(c.robust) },
+          { label: 'Shepperd’s method', value: c.robustOk ? 'correct' : 'wrong', emphasis: !c.robustOk },
+          { label: 'Shepperd divides by', value: `4${COMPONENT_NAMES[k]}² = ${num(c.candidates[k])}` },
+          { label: 'slides', value: quat(c.slides), emphasis: slidesBad },
+          { label: 'slides’ method', value: verdict, emphasis: slidesBad },
+        ];
+      },
+    },
+  },
+});

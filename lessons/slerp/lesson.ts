@@ -1,0 +1,163 @@
+/**
+ * Slerp: the schema (every control, its range and default) and the wiring of
+ * the three figures. The math is in src/core/slerp.ts and src/core/quaternion.ts.
+ */
+import { dot } from '../../src/core/quaternion';
+import { angleTurned, angularSpeed, quatNormAt, slerpBranch, slerpOmega, type InterpolationMethod } from '../../src/core/slerp';
+import { css } from '../../src/render/theme';
+import { defineLesson, type PlotSeries } from '../../src/ui/lesson';
+import type { ParamValues } from '../../src/ui/params';
+import { BRANCH_TEXT, DEG, deg, endpoints, METHOD_COLOR, START_OPTIONS } from './model';
+import { createArcScene } from './scene-arc';
+import { createCompareScene } from './scene-compare';
+import { createCoverScene } from './scene-cover';
+
+const params = {
+  t: { type: 'range', label: 'Time t', min: 0, max: 1, step: 0.001, default: 0.3, digits: 2 },
+  angle: { type: 'range', label: 'Rotation from q₀ to q₁', min: 0, max: 360, step: 0.1, default: 170, unit: '°', digits: 1 },
+  axisAz: { type: 'range', label: 'Axis azimuth', min: -180, max: 180, step: 1, default: 35, unit: '°' },
+  axisEl: { type: 'range', label: 'Axis elevation', min: -90, max: 90, step: 1, default: 50, unit: '°' },
+  start: { type: 'select', label: 'Start orientation q₀', options: START_OPTIONS, default: 'identity' },
+  shortestPath: { type: 'checkbox', label: 'Shortest path (use −q₁ when q₀·q₁ < 0)', default: true },
+  showLerp: { type: 'checkbox', label: 'Show lerp', default: true },
+  showNlerp: { type: 'checkbox', label: 'Show nlerp', default: true },
+  showSlerp: { type: 'checkbox', label: 'Show slerp', default: true },
+} as const;
+
+type P = ParamValues<typeof params>;
+
+const PLOT_SAMPLES = 201;
+const tAxis = Float64Array.from({ length: PLOT_SAMPLES }, (_, i) => i / (PLOT_SAMPLES - 1));
+
+/** The keyframes of the current state (fresh arrays: plots and readouts run outside the frame loop). */
+function keys(p: P) {
+  const q0 = new Float64Array(4);
+  const q1 = new Float64Array(4);
+  endpoints(q0, q1, p);
+  return { q0, q1 };
+}
+
+// Drawn in this order, so lerp's dashed line lies on top of nlerp's (they coincide for angles and speeds).
+const PLOT_ORDER: readonly InterpolationMethod[] = ['slerp', 'nlerp', 'lerp'];
+const plotSeries: PlotSeries[] = PLOT_ORDER.map((m) => ({ label: m, color: css(METHOD_COLOR[m]), dash: m === 'lerp' }));
+
+/**
+ * Plotted values are rounded to 4 decimals: for tiny rotations a curve can be
+ * constant up to round-off (|lerp| = 0.99999990 … 1), and uPlot's axis ticks
+ * never finish on a range that small. Rounded, the curve is exactly flat.
+ */
+const PLOT_DECIMALS = 1e4;
+function curves(p: P, f: (m: InterpolationMethod, q0: Float64Array, q1: Float64Array, t: number) => number) {
+  const { q0, q1 } = keys(p);
+  return {
+    x: tAxis,
+    y: PLOT_ORDER.map((m) => tAxis.map((t) => Math.round(f(m, q0, q1, t) * PLOT_DECIMALS) / PLOT_DECIMALS)),
+  };
+}
+
+const fmt = (x: number, d = 2) => x.toFixed(d);
+
+export default defineLesson({
+  id: 'slerp',
+  params,
+  clock: { param: 't', duration: 4 },
+  figures: {
+    arc: {
+      title: 'The chord and the great arc',
+      description:
+        'Left: the plane through the origin of 4D that holds the unit quaternions q0 and q1, with the unit circle. lerp moves along the straight chord between them, inside the circle; nlerp pushes each chord point out to the circle along a ray from the origin; slerp moves along the arc. Dots mark equal steps of t for each method. Right: the same object three times, turned by the lerp, nlerp and slerp quaternions at t.',
+      controls: ['t', 'angle', 'showLerp', 'showNlerp', 'showSlerp'],
+      scene: createArcScene,
+      readouts: (p) => {
+        const { q0, q1 } = keys(p);
+        const omega = slerpOmega(q0, q1, p.shortestPath);
+        const branch = slerpBranch(q0, q1, p.shortestPath);
+        return [
+          { label: 'ω = arccos(q₀·q₁)', value: deg(omega) },
+          { label: 'rotation 2ω', value: deg(2 * omega) },
+          { label: '|lerp q(t)|', value: fmt(quatNormAt('lerp', q0, q1, p.t, p.shortestPath), 3) },
+          { label: 'slerp branch', value: BRANCH_TEXT[branch], emphasis: branch !== 'great-arc' },
+        ];
+      },
+    },
+    compare: {
+      title: 'lerp, nlerp and slerp on the same object',
+      description:
+        'Three copies of an object turn from the start orientation q0 to the end orientation q1, driven by lerp, nlerp and slerp. Each view shows the path of the nose tip with balls at equal steps of t: evenly spaced for slerp, bunched at the ends for nlerp. lerp turns like nlerp but its quaternion is shorter than 1, so the object and its path shrink in the middle. Plots show the angle from q0, the angular speed and the length of the quaternion against t.',
+      controls: ['t', 'angle', 'axisAz', 'axisEl', 'start', 'shortestPath'],
+      scene: createCompareScene,
+      plots: [
+        {
+          id: 'angle-turned',
+          title: 'Angle from the start orientation',
+          x: { label: 't' },
+          y: { label: 'angle', unit: '°' },
+          series: plotSeries,
+          data: (p) => curves(p, (m, q0, q1, t) => angleTurned(m, q0, q1, t, p.shortestPath) / DEG),
+          cursor: (p) => p.t,
+          summary: (p) => {
+            const { q0, q1 } = keys(p);
+            const total = 2 * slerpOmega(q0, q1, p.shortestPath);
+            const folds = total > Math.PI + 1e-9 ? ' Past 180° the angle from q₀ folds back: the object is coming round the other side.' : '';
+            return `slerp's angle grows in a straight line to ${deg(total)}; nlerp's (and lerp's) is an S-curve, behind slerp at first and ahead after the middle.${folds}`;
+          },
+        },
+        {
+          id: 'angular-speed',
+          title: 'Angular speed',
+          x: { label: 't' },
+          y: { label: 'speed', unit: '°/unit t' },
+          series: plotSeries,
+          data: (p) => curves(p, (m, q0, q1, t) => angularSpeed(m, q0, q1, t, p.shortestPath) / DEG),
+          cursor: (p) => p.t,
+          summary: (p) => {
+            const { q0, q1 } = keys(p);
+            const sp = p.shortestPath;
+            return `slerp turns at a constant ${deg(angularSpeed('slerp', q0, q1, 0, sp), 0)} per unit of t; nlerp starts at ${deg(angularSpeed('nlerp', q0, q1, 0, sp), 0)} and peaks at ${deg(angularSpeed('nlerp', q0, q1, 0.5, sp), 0)} in the middle.`;
+          },
+        },
+        {
+          id: 'quat-norm',
+          title: 'Length |q(t)| of the interpolated quaternion',
+          x: { label: 't' },
+          y: { label: '|q|' },
+          series: plotSeries,
+          data: (p) => curves(p, (m, q0, q1, t) => quatNormAt(m, q0, q1, t, p.shortestPath)),
+          cursor: (p) => p.t,
+          summary: (p) => {
+            const { q0, q1 } = keys(p);
+            return `lerp's quaternion shrinks to ${fmt(quatNormAt('lerp', q0, q1, 0.5, p.shortestPath), 3)} at t = 0.5 (cos ω/2); nlerp's and slerp's stay at 1.`;
+          },
+        },
+      ],
+      readouts: (p) => {
+        const { q0, q1 } = keys(p);
+        const sp = p.shortestPath;
+        return [
+          { label: 'slerp turns in all (2ω)', value: deg(2 * slerpOmega(q0, q1, sp)) },
+          { label: 'slerp: angle from q₀', value: deg(angleTurned('slerp', q0, q1, p.t, sp)) },
+          { label: 'nlerp: angle from q₀', value: deg(angleTurned('nlerp', q0, q1, p.t, sp)) },
+          { label: '|lerp q(t)|', value: fmt(quatNormAt('lerp', q0, q1, p.t, sp), 3) },
+        ];
+      },
+    },
+    cover: {
+      title: 'q and −q: the shorter and the longer arc',
+      description:
+        'Left: the great circle of 4D through q0, q1 and −q1, which are opposite points of the circle and the same orientation. The arc to q1 turns the object by the chosen angle; the arc to −q1 turns it the other way round by 360 degrees minus that angle. The arc slerp takes is bold blue, the other thin purple; with the shortest path on, a light band marks the half of the circle within 90 degrees of q0, where the target then always lies. Right: the object at slerp(q0, q1; t) and its nose path both ways round, in the same colours.',
+      controls: ['t', 'angle', 'shortestPath'],
+      scene: createCoverScene,
+      readouts: (p) => {
+        const { q0, q1 } = keys(p);
+        const d = dot(q0, q1);
+        const branch = slerpBranch(q0, q1, p.shortestPath);
+        return [
+          { label: 'q₀·q₁', value: fmt(d, 4) },
+          { label: 'slerp heads for', value: p.shortestPath && d < 0 ? '−q₁ (flipped)' : 'q₁' },
+          { label: 'ω used', value: deg(slerpOmega(q0, q1, p.shortestPath), 2) },
+          { label: 'slerp branch', value: BRANCH_TEXT[branch], emphasis: branch !== 'great-arc' },
+        ];
+      },
+    },
+  },
+});

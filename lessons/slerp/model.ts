@@ -1,0 +1,83 @@
+/**
+ * From the lesson's parameters to the quaternions the core functions take,
+ * and the pieces the three scenes share (colours, names, the branch text).
+ * The math itself is in src/core/slerp.ts and src/core/quaternion.ts.
+ */
+import { fromAxisAngle, identity, multiply, type Quat } from '../../src/core/quaternion';
+import type { InterpolationMethod, SlerpBranch } from '../../src/core/slerp';
+import { palette } from '../../src/render/theme';
+
+export const DEG = Math.PI / 180;
+
+/** Equal steps of t drawn as samples: t = k / (SAMPLES − 1). */
+export const SAMPLES = 11;
+
+export const METHODS: readonly InterpolationMethod[] = ['lerp', 'nlerp', 'slerp'];
+
+export const METHOD_COLOR: Readonly<Record<InterpolationMethod, number>> = {
+  lerp: palette.vermillion,
+  nlerp: palette.green,
+  slerp: palette.blue,
+};
+
+/** Very light tints of the method colours, for the backgrounds of the 3D views. */
+export const METHOD_TINT: Readonly<Record<InterpolationMethod, number>> = {
+  lerp: 0xfbf1ea,
+  nlerp: 0xeaf5f0,
+  slerp: 0xeaf1f7,
+};
+
+export const START_OPTIONS = {
+  identity: 'identity',
+  y90: 'quarter turn about y',
+  x180: 'half turn about x',
+} as const;
+
+export interface EndParams {
+  angle: number;
+  axisAz: number;
+  axisEl: number;
+  start: string;
+}
+
+/** Unit rotation axis from azimuth (about y, measured from +z towards +x) and elevation (degrees). */
+export function axisOf(out: Float64Array | number[], p: Pick<EndParams, 'axisAz' | 'axisEl'>): Float64Array | number[] {
+  const az = p.axisAz * DEG;
+  const el = p.axisEl * DEG;
+  out[0] = Math.cos(el) * Math.sin(az);
+  out[1] = Math.sin(el);
+  out[2] = Math.cos(el) * Math.cos(az);
+  return out;
+}
+
+const X = [1, 0, 0];
+const Y = [0, 1, 0];
+const rScratch = new Float64Array(4);
+const axisScratch = new Float64Array(3);
+
+/** The start orientation q0 chosen in the select. Returns out. */
+export function startOrientation(out: Quat, start: string): Quat {
+  if (start === 'y90') return fromAxisAngle(out, Y, 90 * DEG);
+  if (start === 'x180') return fromAxisAngle(out, X, 180 * DEG);
+  return identity(out);
+}
+
+/**
+ * The two keyframes: q0 (the start), and q1 = r · q0 where r turns by `angle`
+ * about the axis (world frame). The rotation between the orientations is
+ * therefore exactly `angle` about the axis, and q0·q1 = cos(angle/2).
+ */
+export function endpoints(q0: Quat, q1: Quat, p: EndParams): void {
+  startOrientation(q0, p.start);
+  fromAxisAngle(rScratch, axisOf(axisScratch, p), p.angle * DEG);
+  multiply(q1, rScratch, q0);
+}
+
+export const BRANCH_TEXT: Readonly<Record<SlerpBranch, string>> = {
+  'great-arc': 'great arc',
+  'nlerp-fallback': 'nearly parallel: nlerp fallback',
+  'near-antipodal': 'nearly antipodal: stable arc formula',
+  antipodal: 'antipodal: arc not unique, turns about local z',
+};
+
+export const deg = (rad: number, digits = 1) => `${(rad / DEG).toFixed(digits)}°`;
