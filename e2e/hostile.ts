@@ -290,6 +290,18 @@ export function hostileQueries(schema: Schema, figures: readonly string[], seed:
 
   while (out.length < count) {
     const parts: string[] = [];
+    if (keys.length && r() < 0.2) {
+      // A plainly valid address (as a shared link would be): no notice, every value taken.
+      const shuffled = [...keys];
+      for (let i = shuffled.length - 1; i > 0; i--) {
+        const j = Math.floor(r() * (i + 1));
+        [shuffled[i], shuffled[j]] = [shuffled[j], shuffled[i]];
+      }
+      const chosen = shuffled.slice(0, 1 + Math.floor(r() * Math.min(3, keys.length)));
+      for (const k of chosen) parts.push(`${enc(k)}=${enc(validValue(r, schema[k]))}`);
+      out.push(`?${parts.join('&')}`);
+      continue;
+    }
     const n = 1 + Math.floor(r() * 4);
     for (let i = 0; i < n; i++) {
       const roll = r();

@@ -146,7 +146,8 @@ export async function findChromium({ install = true } = {}) {
     if (isExecutable(p)) return p;
     log(`$${name}=${p} is not an executable file; looking elsewhere.`);
   }
-  const found = playwrightBrowser() ?? systemBrowser();
+  // FIND_CHROMIUM_FORCE_INSTALL=1 runs the install steps even when a browser is there (to test them).
+  const found = process.env.FIND_CHROMIUM_FORCE_INSTALL === '1' ? null : (playwrightBrowser() ?? systemBrowser());
   if (found) return found;
   if (!install) throw new Error(noBrowserMessage());
 
@@ -164,7 +165,7 @@ export async function findChromium({ install = true } = {}) {
     if (run('apt-get', ['update'], 300_000)) {
       // Debian calls it chromium; older Ubuntu chromium-browser (a snap stub in newer ones).
       for (const pkg of ['chromium', 'chromium-browser']) {
-        if (run('apt-get', ['install', '-y', '--no-install-recommends', pkg, 'fonts-dejavu-core'], 600_000)) break;
+        if (run('apt-get', ['install', '-y', '--no-install-recommends', pkg, 'fonts-dejavu-core', 'fonts-liberation'], 600_000)) break;
       }
     }
     const p = systemBrowser();

@@ -14,7 +14,6 @@ import {
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
-  Quaternion,
   TorusGeometry,
   Vector3,
   type Material,
@@ -112,8 +111,8 @@ export function createGimbalScene(ctx: SceneContext<GimbalParams>): Scene<Gimbal
   const qMiddle = new Float64Array(4);
   const qInner = new Float64Array(4);
   const qOriginal = new Float64Array(4);
+  const frames = [qOuter, qMiddle, qInner];
   const worldAxes = new Float64Array(9);
-  const q3 = new Quaternion();
   const v = new Vector3();
   const px = [0, 0];
   const ringText = ['', '', ''];
@@ -141,7 +140,6 @@ export function createGimbalScene(ctx: SceneContext<GimbalParams>): Scene<Gimbal
     locked = degreesOfFreedom(angles, seq) === 2;
     gimbalAxes(worldAxes, angles, seq);
 
-    const frames = [qOuter, qMiddle, qInner];
     for (let n = 0 as Ring; n < 3; n = (n + 1) as Ring) {
       const r = rings[n];
       const own = BASIS[info.intrinsicAxes[n]];
@@ -170,8 +168,9 @@ export function createGimbalScene(ctx: SceneContext<GimbalParams>): Scene<Gimbal
     }
     // Base posts along the outer axis (a world axis: it never moves).
     const outerAxis = BASIS[info.intrinsicAxes[0]];
+    // The highlighter lies along the shared line of the outer and inner axes (gimbalAxes, world space).
     glow.visible = locked;
-    placeAlong(glow, outerAxis, 0, 0.1, 2 * LOCKED_REACH);
+    placeAlong(glow, v.set(worldAxes[0], worldAxes[1], worldAxes[2]), 0, 0.1, 2 * LOCKED_REACH);
     placeAlong(posts[0], outerAxis, RADII[0] + BASE_REACH * 0.8, 1, BASE_REACH);
     v.copy(outerAxis).negate();
     placeAlong(posts[1], v, RADII[0] + BASE_REACH * 0.8, 1, BASE_REACH);
@@ -184,7 +183,7 @@ export function createGimbalScene(ctx: SceneContext<GimbalParams>): Scene<Gimbal
     moved = angleBetween(qInner, qOriginal) > SAME_ORIENTATION;
     ghost.visible = deltaOn && moved;
     const iOut = RING_NAME[0], iIn = RING_NAME[2];
-    lockText = `${iOut} ${axisLetterOfRing(seq, 0)} and ${iIn} ${axisLetterOfRing(seq, 2)} axes coincide`;
+    lockText = `highlighted: the ${iOut} ${axisLetterOfRing(seq, 0)} and ${iIn} ${axisLetterOfRing(seq, 2)} axes coincide`;
   };
 
   const drawLabels = () => {
@@ -194,21 +193,22 @@ export function createGimbalScene(ctx: SceneContext<GimbalParams>): Scene<Gimbal
       const q = rings[n].frame.quaternion;
       const a = BASIS[info.intrinsicAxes[n]];
       const b = BASIS[info.intrinsicAxes[(n + 1) % 3]];
-      v.copy(a).add(b).normalize().multiplyScalar(RADII[n] + TUBE).applyQuaternion(q3.copy(q));
+      // The middle ring's label goes on the opposite side, so that it stays clear of the outer ring's when the two
+      // rings lie in one plane (at lock).
+      v.copy(a).add(b).normalize().multiplyScalar((n === 1 ? -1 : 1) * (RADII[n] + TUBE)).applyQuaternion(q);
       view.toPixel(px, v);
       const text = w < 520 ? shortText[n] : ringText[n];
       labels.add(text, Math.min(px[0] + 6, w - labelWidth(text)), px[1] - 6);
     }
     labels.add(locked ? 'gimbal lock: 2 degrees of freedom' : '3 degrees of freedom', view.x + 8, view.y + 8, 'title');
+    let line = view.y + 26;
     if (locked) {
-      v.set(worldAxes[0], worldAxes[1], worldAxes[2]).multiplyScalar(LOCKED_REACH);
-      view.toPixel(px, v);
-      const text = w < 520 ? 'same axis' : lockText;
-      labels.add(text, Math.max(4, Math.min(px[0] + 6, w - labelWidth(text))), Math.max(px[1] - 18, 26));
+      labels.add(w < 520 ? 'the thick axes coincide' : lockText, view.x + 8, line);
+      line += 18;
     }
     if (deltaOn) {
       const still = w < 520 ? 'δ: the object did not move' : 'δ turned the rings; the object did not move';
-      labels.add(moved ? 'faint: the object before δ' : still, view.x + 8, view.y + 26, 'muted');
+      labels.add(moved ? 'faint: the object before δ' : still, view.x + 8, line, 'muted');
     }
     // Axis names in the corner view.
     for (let i = 0; i < 3; i++) {

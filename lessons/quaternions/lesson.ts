@@ -49,6 +49,24 @@ const params = {
 
 type P = ParamValues<typeof params>;
 
+// Buffers of the readouts, allocated once: the page recomputes every readout on each tick while Play runs.
+const products = new Products();
+const conversion = new Conversion();
+const buf = {
+  inv: new Float64Array(4),
+  check: new Float64Array(4),
+  n: new Float64Array(3),
+  q: new Float64Array(4),
+  a: new Float64Array(3),
+  b: new Float64Array(3),
+  c: new Float64Array(3),
+  r: new Float64Array(3),
+  q1: new Float64Array(4),
+  q2: new Float64Array(4),
+  q12: new Float64Array(4),
+  q21: new Float64Array(4),
+};
+
 /** Whether two quaternions have the same four components (to round-off). */
 function sameComponents(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
   for (let i = 0; i < 4; i++) if (Math.abs(a[i] - b[i]) > 1e-12) return false;
@@ -67,9 +85,9 @@ export default defineLesson({
       controls: ['q1Axis', 'q1Angle', 'q1Length', 'q2Axis', 'q2Angle'],
       scene: createProductScene,
       readouts: (p: P) => {
-        const pr = new Products().update(p);
-        const inv = inverse(new Float64Array(4), pr.q1);
-        const check = multiply(new Float64Array(4), pr.q1, inv);
+        const pr = products.update(p);
+        const inv = inverse(buf.inv, pr.q1);
+        const check = multiply(buf.check, pr.q1, inv);
         const commute = sameComponents(pr.q12, pr.q21);
         return [
           { label: 'q1 (s; x, y, z)', value: quat(pr.q1) },
@@ -90,11 +108,11 @@ export default defineLesson({
       controls: ['angle', 'axisAz', 'axisEl'],
       scene: createRotateScene,
       readouts: (p: P) => {
-        const n = axisFromAngles(new Float64Array(3), p.axisAz, p.axisEl);
-        const q = fromAxisAngle(new Float64Array(4), n, p.angle * DEG);
-        const a = new Float64Array(3), b = new Float64Array(3), c = new Float64Array(3);
+        const n = axisFromAngles(buf.n, p.axisAz, p.axisEl);
+        const q = fromAxisAngle(buf.q, n, p.angle * DEG);
+        const { a, b, c } = buf;
         rotationTerms(a, b, c, q, POINT);
-        const r = rotatePoint(new Float64Array(3), q, POINT);
+        const r = rotatePoint(buf.r, q, POINT);
         return [
           { label: 'q = (cos θ/2; sin θ/2 n)', value: quat(q) },
           { label: 'axis n (unit by construction)', value: vec(n) },
@@ -113,10 +131,10 @@ export default defineLesson({
       controls: ['q1Axis', 'q1Angle', 'q2Axis', 'q2Angle', 'progress'],
       scene: createComposeScene,
       readouts: (p: P) => {
-        const q1 = axisAngleQuat(new Float64Array(4), p.q1Axis, p.q1Angle);
-        const q2 = axisAngleQuat(new Float64Array(4), p.q2Axis, p.q2Angle);
-        const q21 = multiply(new Float64Array(4), q2, q1);
-        const q12 = multiply(new Float64Array(4), q1, q2);
+        const q1 = axisAngleQuat(buf.q1, p.q1Axis, p.q1Angle);
+        const q2 = axisAngleQuat(buf.q2, p.q2Axis, p.q2Angle);
+        const q21 = multiply(buf.q21, q2, q1);
+        const q12 = multiply(buf.q12, q1, q2);
         return [
           { label: 'left ends at q2·q1', value: quat(q21) },
           { label: 'right ends at q1·q2', value: quat(q12) },
@@ -131,7 +149,7 @@ export default defineLesson({
       controls: ['convAxis', 'convAngle'],
       scene: createConvertScene,
       readouts: (p: P) => {
-        const c = new Conversion().update(p);
+        const c = conversion.update(p);
         const k = c.pick;
         const slidesBad = c.status !== 'ok';
         const verdict = slidesBad ? c.slidesProblem() : c.fallback ? 'correct (fallback, x ≠ 0)' : 'correct';

@@ -37,6 +37,12 @@ const WEDGE_R = 0.2;
 const STRIP_PX = 5;
 const HALF_FOV = (20 * Math.PI) / 180;
 
+const LEGEND: readonly (readonly [InterpolationMethod, string])[] = [
+  ['lerp', 'lerp: on the chord'],
+  ['nlerp', 'nlerp: pushed out to the circle'],
+  ['slerp', 'slerp: along the arc'],
+];
+
 const shown = (p: P, m: InterpolationMethod) => (m === 'lerp' ? p.showLerp : m === 'nlerp' ? p.showNlerp : p.showSlerp);
 
 export function createArcScene(ctx: SceneContext<P>): Scene<P> {
@@ -209,12 +215,7 @@ export function createArcScene(ctx: SceneContext<P>): Scene<P> {
     if (omega > 4 * (Math.PI / 180)) {
       labels.add('ω', px(0.33 * Math.cos(omega / 2)) - 4, py(0.33 * Math.sin(omega / 2)) - 8);
     }
-    const names: [InterpolationMethod, string][] = [
-      ['lerp', 'lerp: on the chord'],
-      ['nlerp', 'nlerp: pushed out to the circle'],
-      ['slerp', 'slerp: along the arc'],
-    ];
-    names.forEach(([m, text], i) => {
+    LEGEND.forEach(([m, text], i) => {
       const ly = plane.y + plane.height - 14 - 20 * (2 - i);
       plane.toWorld(world, plane.x + 16, ly);
       legend.place(i, world[0], world[1], upp, METHOD_COLOR[m]);

@@ -33,13 +33,25 @@ export interface RenderedLesson {
 
 function tex(source: string, displayMode: boolean, file: string): string {
   try {
-    // Temml marks display math with an inline style; the stylesheet does that instead (strict CSP).
-    return temml
-      .renderToString(source, { displayMode, throwOnError: true, xml: false })
-      .replace(/ style="display:block math;"/g, '');
+    return cspSafeMathML(temml.renderToString(source, { displayMode, throwOnError: true, xml: false }));
   } catch (e) {
     throw new Error(`${file}: cannot typeset $${source}$: ${(e as Error).message}`);
   }
+}
+
+/**
+ * Temml writes a few inline styles, which the strict CSP blocks: display math,
+ * matrix cell padding and accent depth. The stylesheet does the same through
+ * classes (site.css, "Math"); any other inline style fails the build.
+ */
+export function cspSafeMathML(html: string): string {
+  return html
+    .replace(/ style="display:block math;"/g, '')
+    .replace(/<mtd style="padding-left:([\d.]+)(?:em|pt);padding-right:([\d.]+)(?:em|pt);">/g, (_, l: string, r: string) => {
+      const cls = [Number(l) === 0 ? 'tm-pl0' : 'tm-pl', Number(r) === 0 ? 'tm-pr0' : 'tm-pr'].join(' ');
+      return `<mtd class="${cls}">`;
+    })
+    .replace(/ class="([^"]*)" style="math-depth:0;"/g, ' class="$1 tm-depth0"');
 }
 
 /** markdown-it with $…$ and $$…$$ math rules. */

@@ -91,3 +91,12 @@ describe('lesson discovery', () => {
     if (lessons.length > 1) expect(html).toContain(`href="../${lessons[1].slug}/"`);
   });
 });
+
+describe('MathML under a strict CSP', () => {
+  it('turns temml inline styles of matrices and accents into classes', () => {
+    const { html } = renderLessonBody('$$\\dot{x} = \\begin{pmatrix}1 & 2\\\\ 3 & 4\\end{pmatrix}$$', ctx);
+    expect(html).not.toMatch(/\sstyle="/);
+    expect(html).toContain('class="tm-pl0 tm-pr"');
+    expect(html).toContain('tm-depth0');
+  });
+});
