@@ -10,6 +10,8 @@ import { CHROMIUM_ARGS, findInstalledChromium } from './scripts/find-chromium.mj
 const FALLBACK_PORT = 4327;
 const baseURL = process.env.E2E_BASE_URL ?? `http://127.0.0.1:${FALLBACK_PORT}/course/`;
 const executablePath = findInstalledChromium() ?? undefined;
+/** E2E_TIMEOUT_SCALE=3 on a slow or shared machine: every timeout grows, the tests stay the same. */
+const scale = Number(process.env.E2E_TIMEOUT_SCALE) > 0 ? Number(process.env.E2E_TIMEOUT_SCALE) : 1;
 
 export default defineConfig({
   testDir: 'e2e',
@@ -19,9 +21,9 @@ export default defineConfig({
   // Software GL on a busy machine: one retry on CI for pixel timing, none locally.
   retries: process.env.CI ? 1 : 0,
   reporter: 'list',
-  // SwiftShader is slow; a test may load dozens of pages.
-  timeout: 60_000,
-  expect: { timeout: 10_000 },
+  // SwiftShader is slow; tests that load dozens of pages ask for a multiple of this.
+  timeout: 60_000 * scale,
+  expect: { timeout: 10_000 * scale },
   forbidOnly: Boolean(process.env.CI),
   outputDir: 'test-results',
   use: {

@@ -34,7 +34,7 @@ import { lessons, type E2ELesson } from './lessons';
 const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'];
 /** Hostile query strings per lesson, and how many one test loads. */
 const HOSTILE_COUNT = 200;
-const HOSTILE_CHUNK = 50;
+const HOSTILE_CHUNK = 25;
 /**
  * Every HOSTILE_WEBGL_EVERY-th hostile URL loads with WebGL2 (all figures,
  * real scenes); the others load with WebGL2 switched off, which runs the same
@@ -144,7 +144,7 @@ for (const lesson of lessons) {
 
     for (let part = 0; part < CONTROL_PARTS; part++) {
       test(`controls change the pixels and the URL, and the URL restores them (part ${part + 1}/${CONTROL_PARTS})`, async ({ page, context }) => {
-        test.setTimeout(150_000);
+        slow(2.5);
         await openLesson(page, url(lesson));
         const schema = await schemaOf(page);
         const all = await visibleControls(page);
@@ -198,7 +198,7 @@ for (const lesson of lessons) {
     }
 
     test('keyboard only: Tab reaches every control, arrow keys change them', async ({ page }) => {
-      test.setTimeout(120_000);
+      slow(2);
       await openLesson(page, url(lesson));
       const expected = await page.evaluate(() => {
         const sel = 'a[href], button, input, select, textarea, summary, [tabindex]';
@@ -269,18 +269,21 @@ for (const lesson of lessons) {
       expect(failures, failures.join('\n')).toEqual([]);
     });
 
-    test('axe: the lesson page and each embedded figure', async ({ page }) => {
-      test.setTimeout(120_000);
+    test('axe: the lesson page', async ({ page }) => {
+      slow(2);
       await openLesson(page, url(lesson));
       await axe(page, `lessons/${lesson.slug}/`);
-      for (const id of lesson.figures) {
-        await openLesson(page, url(lesson, `?embed=1&figure=${id}`));
-        await axe(page, `lessons/${lesson.slug}/?embed=1&figure=${id}`);
-      }
     });
 
+    for (const id of lesson.figures) {
+      test(`axe: the embedded figure ${id}`, async ({ page }) => {
+        await openLesson(page, url(lesson, `?embed=1&figure=${id}`));
+        await axe(page, `lessons/${lesson.slug}/?embed=1&figure=${id}`);
+      });
+    }
+
     test('embed mode: the figure alone, and its height posted to the parent frame', async ({ page, baseURL }) => {
-      test.setTimeout(90_000);
+      slow(1.5);
       for (const id of lesson.figures) {
         await openLesson(page, url(lesson, `?embed=1&figure=${id}`));
         for (const chrome of ['.site-header', '.site-footer', '.pager', 'article']) {
@@ -336,14 +339,14 @@ addEventListener('message', (e) => {
       const seed = seedOf(lesson.slug);
       const end = Math.min(HOSTILE_COUNT, start + HOSTILE_CHUNK);
       test(`hostile query strings ${start + 1}–${end} of ${HOSTILE_COUNT} (seed ${seed}) are harmless and leave valid state`, async ({ page, context, guard }) => {
-        test.setTimeout(150_000);
+        slow(2);
         guard.disabled = true; // checked per URL below, with the URL in the message
-        await openLesson(page, url(lesson));
-        const schema = await schemaOf(page);
-        const baselineScripts = await page.evaluate(() => document.scripts.length);
-        guard.expectClean('the clean page');
         const noGL = await context.newPage();
         await noGL.addInitScript(disableWebGL2);
+        await openLesson(noGL, url(lesson));
+        const schema = await schemaOf(noGL);
+        const baselineScripts = await noGL.evaluate(() => document.scripts.length);
+        guard.expectClean('the clean page');
         const queries = hostileQueries(schema, lesson.figures, seed, HOSTILE_COUNT).slice(start, end);
         const failures: string[] = [];
         const tally = { notice: 0, quiet: 0, unsure: 0 };
@@ -408,7 +411,7 @@ addEventListener('message', (e) => {
     });
 
     test(`${REMOUNTS} remounts: no context warnings, no leaks, same pixels`, async ({ page, guard }) => {
-      test.setTimeout(180_000);
+      slow(3);
       await openLesson(page, url(lesson));
       const before = await hashes(page);
       const baseline = await page.evaluate(() => window.__lesson!.info());
@@ -443,6 +446,11 @@ addEventListener('message', (e) => {
 
 // ---------------------------------------------------------------------------
 // Helpers of this suite.
+
+/** This test may take k times the configured timeout (it loads many pages). */
+function slow(k: number): void {
+  test.setTimeout(test.info().timeout * k);
+}
 
 /** Init script: the browser has no WebGL2 (getContext('webgl2') gives null). */
 function disableWebGL2(): void {

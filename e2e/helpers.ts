@@ -132,8 +132,11 @@ export const test = base.extend<{ guard: Guard }>({
 // the type keeps this suite in step when the hook changes.
 export type { LessonHook } from '../src/ui/page';
 
+/** Set by scripts/e2e.mjs on a busy machine (see playwright.config.ts). */
+export const TIMEOUT_SCALE = Number(process.env.E2E_TIMEOUT_SCALE) > 0 ? Number(process.env.E2E_TIMEOUT_SCALE) : 1;
+
 /** Waits until the page's hook exists and its first frame is drawn. */
-export async function waitForLesson(page: Page, timeoutMs = 20_000): Promise<void> {
+export async function waitForLesson(page: Page, timeoutMs = 20_000 * TIMEOUT_SCALE): Promise<void> {
   await page.evaluate(async (timeout) => {
     const t0 = performance.now();
     while (!window.__lesson) {

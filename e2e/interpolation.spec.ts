@@ -56,11 +56,11 @@ test('interpolating the endpoint shrinks the arm; the angle does not', async ({ 
 test('a keyframe dragged on the canvas moves, and the URL keeps it', async ({ page }) => {
   await openLesson(page, LESSON);
   const before = (await params(page)).keys as number[][];
-  const canvas = page.locator('#figure-keyframes canvas');
+  const canvas = page.locator('#figure-keyframes .figure-stage canvas');
   const box = (await canvas.boundingBox())!;
   // Key 2 in world coordinates → pixels of the space view (top part of the canvas).
   const spot = await page.evaluate(() => {
-    const c = document.querySelector('#figure-keyframes canvas')!.getBoundingClientRect();
+    const c = document.querySelector('#figure-keyframes .figure-stage canvas')!.getBoundingClientRect();
     const th = Math.round(Math.min(90, Math.max(56, c.height * 0.2)));
     const h = c.height - th;
     const upp = Math.max(2.2 / c.width, 2.2 / h);

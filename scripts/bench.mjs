@@ -49,7 +49,7 @@ if (!only || only === 'pages') {
     await page.evaluate(() => window.__lesson.ready);
     const result = await page.evaluate(async (ms) => {
       const hook = window.__lesson;
-      const canvas = document.querySelector('canvas');
+      const canvas = document.querySelector('.figure-stage canvas');
       const host = canvas?.parentElement;
       if (host) {
         host.style.width = '960px';

@@ -18,7 +18,7 @@
  */
 import { spawn } from 'node:child_process';
 import { existsSync, mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { cpus, loadavg, tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { checkWebGL2, findChromium } from './find-chromium.mjs';
@@ -73,10 +73,17 @@ const server = await serve({ root: outDir, base: '/course/', port: 0 });
 process.stdout.write(`${server.url}\n`);
 
 section('e2e: playwright test');
-const child = spawn('npx', ['playwright', 'test', ...playwrightArgs], {
-  stdio: 'inherit',
-  env: { ...process.env, E2E_BASE_URL: server.url, CHROMIUM_PATH: chromium },
-});
+// On a machine shared with other jobs, software GL slows down with it: scale
+// the timeouts (not the tests) by how oversubscribed the cores are.
+const env = { ...process.env, E2E_BASE_URL: server.url, CHROMIUM_PATH: chromium };
+if (!env.E2E_TIMEOUT_SCALE) {
+  const busy = loadavg()[0] / Math.max(1, cpus().length);
+  if (busy > 1.5) {
+    env.E2E_TIMEOUT_SCALE = String(Math.min(4, Math.ceil(busy)));
+    process.stdout.write(`machine busy (load ${loadavg()[0].toFixed(1)} on ${cpus().length} cores): timeouts ×${env.E2E_TIMEOUT_SCALE}\n`);
+  }
+}
+const child = spawn('npx', ['playwright', 'test', ...playwrightArgs], { stdio: 'inherit', env });
 const forward = (sig) => () => child.kill(sig);
 process.on('SIGINT', forward('SIGINT'));
 process.on('SIGTERM', forward('SIGTERM'));

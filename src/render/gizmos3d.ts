@@ -93,6 +93,8 @@ export class View3D {
 
   /** World point → CSS pixel from the canvas's top left (for labels), written into out. */
   toPixel(out: number[], p: Vector3): number[] {
+    // The camera may have moved since the last render: project with fresh matrices.
+    this.camera.updateMatrixWorld();
     const v = scratch.copy(p).project(this.camera);
     out[0] = this.x + ((v.x + 1) / 2) * this.width;
     out[1] = this.y + ((1 - v.y) / 2) * this.height;

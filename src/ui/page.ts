@@ -46,6 +46,25 @@ declare global {
   }
 }
 
+/** Display math wider than the column scrolls; a scroll region must be reachable by keyboard. */
+function makeWideMathFocusable(root: ParentNode): void {
+  const update = () => {
+    for (const d of root.querySelectorAll<HTMLElement>('.math-display')) {
+      if (d.scrollWidth > d.clientWidth + 1) {
+        d.tabIndex = 0;
+        d.setAttribute('role', 'group');
+        d.setAttribute('aria-label', 'Equation (scrolls sideways)');
+      } else if (d.hasAttribute('tabindex')) {
+        d.removeAttribute('tabindex');
+        d.removeAttribute('role');
+        d.removeAttribute('aria-label');
+      }
+    }
+  };
+  update();
+  window.addEventListener('resize', update);
+}
+
 const nextFrame = () => new Promise<void>((r) => requestAnimationFrame(() => r()));
 
 export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
@@ -376,6 +395,7 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
   showActiveRows();
   for (const n of notices) notify(n.message);
   enhanceQuestions(main);
+  makeWideMathFocusable(main);
   if (embed) postHeightToParent();
 
   // Print: a still image of each figure replaces its canvas.

@@ -62,7 +62,18 @@ export function createPlot<P>(def: PlotDef<P>, params: Readonly<P>): LivePlot<P>
     height: 180,
     legend: { show: true },
     cursor: { drag: { x: false, y: false } },
-    scales: { x: { time: false } },
+    scales: {
+      x: { time: false },
+      // A nearly constant series leaves uPlot no tick step (it loops); give it a span.
+      y: {
+        range: (_u, min, max) => {
+          if (!Number.isFinite(min) || !Number.isFinite(max)) return [0, 1];
+          const span = max - min;
+          const pad = span < 1e-6 * Math.max(1, Math.abs(max)) ? Math.max(0.5, Math.abs(max) * 0.1) : span * 0.08;
+          return [min - pad, max + pad];
+        },
+      },
+    },
     axes: [
       { label: axisLabel(def.x), stroke: '#3b3932', grid: { stroke: '#e5e3dd' } },
       { label: axisLabel(def.y), stroke: '#3b3932', grid: { stroke: '#e5e3dd' } },
