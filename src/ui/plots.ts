@@ -60,7 +60,7 @@ export function createPlot<P>(def: PlotDef<P>, params: Readonly<P>): LivePlot<P>
   const opts: uPlot.Options = {
     width: 320,
     height: 180,
-    legend: { show: true },
+    legend: { show: true, live: false },
     cursor: { drag: { x: false, y: false } },
     scales: {
       x: { time: false },
