@@ -57,6 +57,7 @@ test('a keyframe dragged on the canvas moves, and the URL keeps it', async ({ pa
   await openLesson(page, LESSON);
   const before = (await params(page)).keys as number[][];
   const canvas = page.locator('#figure-keyframes .figure-stage canvas');
+  await canvas.scrollIntoViewIfNeeded();
   const box = (await canvas.boundingBox())!;
   // Key 2 in world coordinates → pixels of the space view (top part of the canvas).
   const spot = await page.evaluate(() => {

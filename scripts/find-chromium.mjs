@@ -151,14 +151,17 @@ export async function findChromium({ install = true } = {}) {
   if (found) return found;
   if (!install) throw new Error(noBrowserMessage());
 
-  // Playwright's download: works where the CDN is reachable; time-limited, since offline it may hang.
+  // Playwright's download: works where its CDN is reachable; time-limited, since offline it may hang.
+  // As root on Debian/Ubuntu, --with-deps also installs the libraries its build needs (a bare
+  // machine lacks libnss3 & co., and the browser would download fine but not start).
+  const root = typeof process.getuid === 'function' && process.getuid() === 0;
+  const withDeps = root && isDebianLike() ? ['--with-deps'] : [];
   log('No Chromium found; trying `npx playwright install chromium` …');
-  if (run('npx', ['--no-install', 'playwright', 'install', 'chromium'], 120_000)) {
+  if (run('npx', ['--no-install', 'playwright', 'install', ...withDeps, 'chromium'], 300_000)) {
     const p = playwrightBrowser();
     if (p) return p;
   }
 
-  const root = typeof process.getuid === 'function' && process.getuid() === 0;
   if (root && isDebianLike()) {
     log('Trying the distribution package: apt-get install chromium …');
     process.env.DEBIAN_FRONTEND = 'noninteractive';
