@@ -7,7 +7,7 @@
  * alert() of its pages (the guard fixture in e2e/helpers.ts).
  */
 import AxeBuilder from '@axe-core/playwright';
-import type { Locator, Page } from '@playwright/test';
+import type { Browser, Locator, Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import {
@@ -88,26 +88,24 @@ test.describe('site', () => {
     await axe(page, 'the home page');
   });
 
-  test('prev/next links point to the neighbouring lessons', async ({ page }) => {
-    for (let i = 0; i < lessons.length; i++) {
-      await page.goto(url(lessons[i]));
-      const base = page.url().replace(/[?#].*$/, '');
-      const hrefOf = async (rel: string) => {
-        const a = page.locator(`.pager a[rel="${rel}"]`);
-        return (await a.count()) ? new URL((await a.getAttribute('href'))!, base).href : null;
-      };
-      const expected = (l?: E2ELesson) => (l ? new URL(`../${l.slug}/`, base).href : null);
-      expect(await hrefOf('prev'), `${lessons[i].slug}: previous`).toBe(expected(lessons[i - 1]));
-      expect(await hrefOf('next'), `${lessons[i].slug}: next`).toBe(expected(lessons[i + 1]));
-    }
+  test('prev/next links point to the neighbouring lessons (static HTML)', async ({ browser, baseURL }) => {
+    await withoutJavaScript(browser, baseURL, async (page) => {
+      for (let i = 0; i < lessons.length; i++) {
+        await page.goto(url(lessons[i]));
+        const base = page.url().replace(/[?#].*$/, '');
+        const hrefOf = async (rel: string) => {
+          const a = page.locator(`.pager a[rel="${rel}"]`);
+          return (await a.count()) ? new URL((await a.getAttribute('href'))!, base).href : null;
+        };
+        const expected = (l?: E2ELesson) => (l ? new URL(`../${l.slug}/`, base).href : null);
+        expect(await hrefOf('prev'), `${lessons[i].slug}: previous`).toBe(expected(lessons[i - 1]));
+        expect(await hrefOf('next'), `${lessons[i].slug}: next`).toBe(expected(lessons[i + 1]));
+      }
+    });
   });
 
   test('built HTML reads without JavaScript: h1, prose and math', async ({ browser, baseURL }) => {
-    const context = await browser.newContext({ javaScriptEnabled: false, baseURL });
-    const guard = new Guard();
-    context.on('console', (m) => m.type() === 'error' && guard.problems.push({ kind: 'console.error', text: m.text(), url: m.page()?.url() ?? '' }));
-    const page = await context.newPage();
-    try {
+    await withoutJavaScript(browser, baseURL, async (page) => {
       for (const l of lessons) {
         await page.goto(url(l));
         await expect(page.locator('article h1'), l.slug).toHaveText(l.title);
@@ -115,13 +113,26 @@ test.describe('site', () => {
         const md = readFileSync(fileURLToPath(new URL(`../lessons/${l.slug}/lesson.md`, import.meta.url)), 'utf8');
         if (/\$[^$\s][^$]*\$/.test(md)) expect(await page.locator('article math').count(), `${l.slug}: <math> elements`).toBeGreaterThan(0);
         await expect(page.locator('figure[data-figure]')).toHaveCount(l.figures.length);
+        await expect(page.locator('.figure-placeholder').first(), `${l.slug}: says where the figure will be`).toBeVisible();
       }
-      guard.expectClean('pages without JavaScript');
-    } finally {
-      await context.close();
-    }
+    });
   });
 });
+
+/** Runs fn on a page of a fresh context with JavaScript disabled; fails on console errors (e.g. a 404). */
+async function withoutJavaScript(browser: Browser, baseURL: string | undefined, fn: (page: Page) => Promise<void>): Promise<void> {
+  const context = await browser.newContext({ javaScriptEnabled: false, baseURL });
+  const guard = new Guard();
+  context.on('console', (m) => {
+    if (m.type() === 'error') guard.problems.push({ kind: 'console.error', text: m.text(), url: m.page()?.url() ?? '' });
+  });
+  try {
+    await fn(await context.newPage());
+    guard.expectClean('pages without JavaScript');
+  } finally {
+    await context.close();
+  }
+}
 
 // ---------------------------------------------------------------------------
 
