@@ -49,24 +49,7 @@ export function ghostMarker(color: number, opacity: number, scale = 1): Group {
  */
 export class PixelView extends View2D {
   constructor(background: number) {
-    super(0, 1, 0, 1, background);
-  }
-
-  override layout(x: number, y: number, width: number, height: number): void {
-    this.minX = 0;
-    this.maxX = Math.max(1, width);
-    this.minY = 0;
-    this.maxY = Math.max(1, height);
-    super.layout(x, y, width, height);
-  }
-
-  /** Canvas CSS pixel of a point of this view (for labels). */
-  px(wx: number): number {
-    return this.x + wx;
-  }
-
-  py(wy: number): number {
-    return this.y + this.height - wy;
+    super(0, 1, 0, 1, background, 'pixels');
   }
 }
 

@@ -1,92 +1,13 @@
 /**
- * Shared 2D drawing for figures: an orthographic view fitted to a world
- * rectangle, thick polylines, discs, and dragging. All buffers are
+ * Shared 2D drawing for figures: thick polylines, discs sized in pixels,
+ * picking the nearest handle, and dragging. All buffers are
  * preallocated; updates write into them (no allocation per frame).
  */
-import {
-  BufferAttribute,
-  BufferGeometry,
-  CircleGeometry,
-  Color,
-  DynamicDrawUsage,
-  InstancedMesh,
-  Matrix4,
-  Mesh,
-  MeshBasicMaterial,
-  OrthographicCamera,
-  Scene,
-  type WebGLRenderer,
-} from 'three';
+import { BufferAttribute, BufferGeometry, DynamicDrawUsage, Mesh, MeshBasicMaterial } from 'three';
+import { Markers } from './markers';
 import type { Stage } from './stage';
 
-/** A viewport (in CSS pixels from the canvas's top left) showing a world rectangle, aspect kept. */
-export class View2D {
-  readonly camera = new OrthographicCamera(-1, 1, 1, -1, -10, 10);
-  readonly scene = new Scene();
-  /** Viewport in CSS px. */
-  x = 0;
-  y = 0;
-  width = 1;
-  height = 1;
-  /** World units per CSS pixel, after fitting. */
-  unitsPerPixel = 1;
-
-  /**
-   * @param fit 'contain' shows the whole rectangle; 'width' shows exactly
-   *   minX..maxX and centres minY..maxY at the same scale (a timeline strip)
-   */
-  constructor(
-    public minX: number,
-    public maxX: number,
-    public minY: number,
-    public maxY: number,
-    background: number,
-    readonly fit: 'contain' | 'width' = 'contain',
-  ) {
-    this.scene.background = new Color(background);
-  }
-
-  /** Places the view in a canvas region and fits the world rectangle inside it, centred. */
-  layout(x: number, y: number, width: number, height: number): void {
-    this.x = x;
-    this.y = y;
-    this.width = Math.max(1, width);
-    this.height = Math.max(1, height);
-    const ww = this.maxX - this.minX;
-    const wh = this.maxY - this.minY;
-    this.unitsPerPixel = this.fit === 'width' ? ww / this.width : Math.max(ww / this.width, wh / this.height);
-    const cx = (this.minX + this.maxX) / 2;
-    const cy = (this.minY + this.maxY) / 2;
-    const hw = (this.width * this.unitsPerPixel) / 2;
-    const hh = (this.height * this.unitsPerPixel) / 2;
-    this.camera.left = cx - hw;
-    this.camera.right = cx + hw;
-    this.camera.top = cy + hh;
-    this.camera.bottom = cy - hh;
-    this.camera.updateProjectionMatrix();
-  }
-
-  /** Renders into this view's viewport of the canvas. */
-  render(renderer: WebGLRenderer, canvasHeight: number): void {
-    const yGl = canvasHeight - this.y - this.height;
-    renderer.setScissorTest(true);
-    renderer.setViewport(this.x, yGl, this.width, this.height);
-    renderer.setScissor(this.x, yGl, this.width, this.height);
-    renderer.render(this.scene, this.camera);
-    renderer.setScissorTest(false);
-  }
-
-  contains(px: number, py: number): boolean {
-    return px >= this.x && px < this.x + this.width && py >= this.y && py < this.y + this.height;
-  }
-
-  /** CSS pixel (from the canvas top left) → world, written into out. */
-  toWorld(out: number[], px: number, py: number): number[] {
-    out[0] = this.camera.left + (px - this.x) * this.unitsPerPixel;
-    out[1] = this.camera.top - (py - this.y) * this.unitsPerPixel;
-    return out;
-  }
-}
+export { View2D } from './view';
 
 /**
  * A thick polyline (triangle strip as indexed triangles) with a constant
@@ -176,49 +97,39 @@ export class Stroke {
   }
 }
 
-/** Up to `capacity` filled discs of a radius in pixels, one colour each. */
-export class Discs {
-  readonly mesh: InstancedMesh;
-  private readonly m = new Matrix4();
-  private readonly c = new Color();
-
-  constructor(
-    readonly capacity: number,
-    color: number,
-    public radiusPx = 5,
-    z = 0.1,
-  ) {
-    const geometry = new CircleGeometry(1, 24);
-    this.mesh = new InstancedMesh(geometry, new MeshBasicMaterial({ color: 0xffffff }), capacity);
-    this.mesh.instanceMatrix.setUsage(DynamicDrawUsage);
-    this.mesh.count = 0;
-    this.mesh.position.z = z;
-    this.mesh.frustumCulled = false;
-    for (let i = 0; i < capacity; i++) this.mesh.setColorAt(i, this.c.setHex(color));
+/** Up to `capacity` flat discs whose radius is given in CSS pixels (2D views). */
+export class Discs extends Markers {
+  constructor(capacity: number, color: number, public radiusPx = 5, z = 0.1) {
+    super(capacity, 'disc', color, 1, z);
   }
 
-  /** Writes disc i (i < capacity); the caller sets `count`. */
-  place(i: number, x: number, y: number, unitsPerPixel: number, color?: number, radiusPx = this.radiusPx): void {
-    const r = radiusPx * unitsPerPixel;
-    this.m.makeScale(r, r, 1).setPosition(x, y, 0);
-    this.mesh.setMatrixAt(i, this.m);
-    if (color !== undefined) {
-      this.mesh.setColorAt(i, this.c.setHex(color));
-      this.mesh.instanceColor!.needsUpdate = true;
-    }
-    this.mesh.instanceMatrix.needsUpdate = true;
-  }
-
-  set count(n: number) {
-    this.mesh.count = Math.min(n, this.capacity);
-  }
-
-  dispose(): void {
-    this.mesh.geometry.dispose();
-    (this.mesh.material as MeshBasicMaterial).dispose();
-    this.mesh.dispose();
+  /**
+   * Writes disc i (i < capacity) at world (x, y) with a radius in CSS pixels
+   * (converted with the view's unitsPerPixel); the caller sets `count`.
+   */
+  override place(i: number, x: number, y: number, unitsPerPixel: number, color?: number, radiusPx = this.radiusPx): void {
+    super.placeScaled(i, x, y, 0, radiusPx * unitsPerPixel, radiusPx * unitsPerPixel, 1, color);
   }
 }
+
+/**
+ * The handle nearest to a pointer, within `maxPx` CSS pixels, or null.
+ * @param handleAt writes handle i's pixel position into out
+ */
+export function nearestHandle(px: number, py: number, count: number, handleAt: (out: number[], i: number) => void, maxPx = 14): number | null {
+  let best: number | null = null;
+  let bestD = maxPx * maxPx;
+  for (let i = 0; i < count; i++) {
+    handleAt(scratchPx, i);
+    const d = (scratchPx[0] - px) ** 2 + (scratchPx[1] - py) ** 2;
+    if (d <= bestD) {
+      bestD = d;
+      best = i;
+    }
+  }
+  return best;
+}
+const scratchPx = [0, 0];
 
 export interface DragHandlers {
   /** Returns a handle id when the pointer at (px, py) grabs something, else null. */

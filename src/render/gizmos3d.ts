@@ -1,107 +1,32 @@
 /**
- * Shared 3D pieces for the rotation figures: a lit view with an orbiting
- * camera, arrows, traces (polylines with preallocated buffers), axes, and an
+ * Shared 3D pieces for the rotation figures: orbiting the views, arrows, traces (polylines with preallocated buffers), axes, and an
  * asymmetric object whose orientation is easy to read.
  */
 import {
-  AmbientLight,
   BoxGeometry,
   BufferAttribute,
   BufferGeometry,
-  Color,
   ConeGeometry,
   CylinderGeometry,
-  DirectionalLight,
   DynamicDrawUsage,
   Group,
   Line,
   LineBasicMaterial,
   Mesh,
   MeshLambertMaterial,
-  PerspectiveCamera,
   Quaternion,
-  Scene,
   SphereGeometry,
   Vector3,
-  type WebGLRenderer,
+  type Object3D,
 } from 'three';
+import { disposeObject } from './dispose';
 import type { Stage } from './stage';
 import { palette } from './theme';
+import { View3D } from './view';
+
+export { View3D } from './view';
 
 const Y_UP = new Vector3(0, 1, 0);
-
-/**
- * A perspective view into a region of the canvas. The camera orbits the
- * origin on a sphere (azimuth, elevation), by dragging or with the arrow keys
- * when the canvas has focus.
- */
-export class View3D {
-  readonly scene = new Scene();
-  readonly camera = new PerspectiveCamera(40, 1, 0.1, 100);
-  x = 0;
-  y = 0;
-  width = 1;
-  height = 1;
-
-  constructor(
-    public azimuth = 0.6,
-    public elevation = 0.35,
-    public distance = 6,
-    background: number = palette.background,
-  ) {
-    this.scene.background = new Color(background);
-    this.scene.add(new AmbientLight(0xffffff, 1.6));
-    const sun = new DirectionalLight(0xffffff, 2.2);
-    sun.position.set(3, 5, 4);
-    this.scene.add(sun);
-    this.placeCamera();
-  }
-
-  layout(x: number, y: number, width: number, height: number): void {
-    this.x = x;
-    this.y = y;
-    this.width = Math.max(1, width);
-    this.height = Math.max(1, height);
-    this.camera.aspect = this.width / this.height;
-    this.camera.updateProjectionMatrix();
-  }
-
-  placeCamera(): void {
-    const e = Math.max(-1.45, Math.min(1.45, this.elevation));
-    this.elevation = e;
-    this.camera.position.set(
-      this.distance * Math.cos(e) * Math.sin(this.azimuth),
-      this.distance * Math.sin(e),
-      this.distance * Math.cos(e) * Math.cos(this.azimuth),
-    );
-    this.camera.up.copy(Y_UP);
-    this.camera.lookAt(0, 0, 0);
-  }
-
-  render(renderer: WebGLRenderer, canvasHeight: number): void {
-    const yGl = canvasHeight - this.y - this.height;
-    renderer.setScissorTest(true);
-    renderer.setViewport(this.x, yGl, this.width, this.height);
-    renderer.setScissor(this.x, yGl, this.width, this.height);
-    renderer.render(this.scene, this.camera);
-    renderer.setScissorTest(false);
-  }
-
-  contains(px: number, py: number): boolean {
-    return px >= this.x && px < this.x + this.width && py >= this.y && py < this.y + this.height;
-  }
-
-  /** World point → CSS pixel from the canvas's top left (for labels), written into out. */
-  toPixel(out: number[], p: Vector3): number[] {
-    // The camera may have moved since the last render: project with fresh matrices.
-    this.camera.updateMatrixWorld();
-    const v = scratch.copy(p).project(this.camera);
-    out[0] = this.x + ((v.x + 1) / 2) * this.width;
-    out[1] = this.y + ((1 - v.y) / 2) * this.height;
-    return out;
-  }
-}
-const scratch = new Vector3();
 
 /**
  * Orbit the views by dragging on them (and with arrow keys on the focused
@@ -187,6 +112,10 @@ export class Arrow {
   setColor(color: number): void {
     (this.shaft.material as MeshLambertMaterial).color.setHex(color);
   }
+
+  dispose(): void {
+    disposeObject(this.group);
+  }
 }
 
 /** A 3D polyline of up to `capacity` points (a path traced on a sphere, a circle). */
@@ -216,6 +145,34 @@ export class Trace {
     this.line.geometry.attributes.position.needsUpdate = true;
     this.line.geometry.setDrawRange(0, Math.min(count, this.capacity));
   }
+
+  dispose(): void {
+    disposeObject(this.line);
+  }
+}
+
+/** Sets an object's orientation from a core quaternion [x, y, z, w] (unit). */
+export function orient(obj: Object3D, q: ArrayLike<number>): void {
+  obj.quaternion.set(q[0], q[1], q[2], q[3]);
+}
+
+/**
+ * Turns an object (e.g. orientationMarker()) into a single-colour
+ * translucent "ghost": a pose to compare against, drawn after the opaque
+ * objects and without hiding them.
+ */
+export function ghost<T extends Object3D>(obj: T, color: number, opacity: number): T {
+  obj.traverse((o) => {
+    const mesh = o as Mesh;
+    if (!mesh.isMesh) return;
+    const m = mesh.material as MeshLambertMaterial;
+    m.color.setHex(color);
+    m.transparent = true;
+    m.opacity = opacity;
+    m.depthWrite = false;
+  });
+  obj.renderOrder = 1;
+  return obj;
 }
 
 /** The x, y, z axes as red, green, blue arrows of the given length. */

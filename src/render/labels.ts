@@ -37,6 +37,14 @@ export class Labels {
     this.used++;
   }
 
+  /** A label at world point (x, y, z) of a view, offset by (dx, dy) CSS px. */
+  at(view: { toPixel(out: number[], x: number, y?: number, z?: number): number[] }, text: string, x: number, y: number, z = 0, dx = 0, dy = 0, className = ''): void {
+    view.toPixel(this.px, x, y, z);
+    this.add(text, this.px[0] + dx, this.px[1] + dy, className);
+  }
+
+  private readonly px = [0, 0];
+
   /** Hides the labels not placed since begin(). */
   end(): void {
     for (let i = this.used; i < this.spans.length; i++) this.spans[i].hidden = true;

@@ -1,7 +1,7 @@
 /**
- * One animation loop for the whole page: the clock ticks, then every stage
- * that asked for a frame renders, in the same requestAnimationFrame. Nothing
- * runs while nothing moves (render on demand).
+ * One animation loop for the whole page: every playing clock ticks, then
+ * every stage that asked for a frame renders, in the same
+ * requestAnimationFrame. Nothing runs while nothing moves (render on demand).
  */
 
 export type TickListener = (dt: number) => void;
@@ -11,50 +11,80 @@ interface Renderable {
 }
 
 const dirty = new Set<Renderable>();
-const tickListeners = new Set<TickListener>();
+const clocks = new Set<Clock>();
 let rafId = 0;
 let lastTime = -1;
 
-/** Longest step one frame may take, so a background tab does not jump. */
-const MAX_DT = 0.1;
+/** Longest step one frame may take, so a background tab or a slow frame does not jump. */
+export const MAX_FRAME_DT = 0.1;
 
-/** Seconds of animation per real second (the time-scale control). */
-export const clock = {
-  playing: false,
-  timeScale: 1,
+/**
+ * A playback clock: play, pause, step and a time scale (seconds of animation
+ * per real second). The lesson has one; a figure that needs its own time
+ * (a simulation beside a curve) gets another.
+ */
+export class Clock {
+  playing = false;
+  timeScale = 1;
   /** Listeners told whenever playing or timeScale changes (the transport UI). */
-  changed: new Set<() => void>(),
+  readonly changed = new Set<() => void>();
+  private readonly listeners = new Set<TickListener>();
+
+  constructor() {
+    clocks.add(this);
+  }
 
   play(): void {
     if (this.playing) return;
     this.playing = true;
     lastTime = -1;
     schedule();
-    notify();
-  },
+    this.notify();
+  }
+
   pause(): void {
     if (!this.playing) return;
     this.playing = false;
-    notify();
-  },
+    this.notify();
+  }
+
   setTimeScale(k: number): void {
     this.timeScale = Number.isFinite(k) && k > 0 ? k : 1;
-    notify();
-  },
+    this.notify();
+  }
+
   /** Advances by one frame of 1/60 s (times the time scale) while paused. */
   step(seconds = 1 / 60): void {
-    for (const l of tickListeners) l(seconds * this.timeScale);
+    this.tick(seconds);
     schedule();
-  },
-  onTick(l: TickListener): () => void {
-    tickListeners.add(l);
-    return () => tickListeners.delete(l);
-  },
-};
+  }
 
-function notify(): void {
-  for (const l of clock.changed) l();
+  onTick(l: TickListener): () => void {
+    this.listeners.add(l);
+    return () => this.listeners.delete(l);
+  }
+
+  /** Called by the loop with the real frame time (already clamped). */
+  tick(dt: number): void {
+    const scaled = dt * this.timeScale;
+    for (const l of this.listeners) l(scaled);
+  }
+
+  private notify(): void {
+    for (const l of this.changed) l();
+  }
+
+  /** Stops ticking for good (a figure's clock, when its figure goes). */
+  dispose(): void {
+    this.pause();
+    this.listeners.clear();
+    this.changed.clear();
+    clocks.delete(this);
+  }
 }
+
+/** The page's clock: the lesson's `clock` parameter follows it. */
+export const clock = new Clock();
 
 /** Asks for one render of `r` in the next animation frame. */
 export function requestRender(r: Renderable): void {
@@ -66,27 +96,31 @@ export function cancelRender(r: Renderable): void {
   dirty.delete(r);
 }
 
+function anyPlaying(): boolean {
+  for (const c of clocks) if (c.playing) return true;
+  return false;
+}
+
 function schedule(): void {
   if (rafId === 0 && typeof requestAnimationFrame === 'function') rafId = requestAnimationFrame(onFrame);
 }
 
 function onFrame(now: number): void {
   rafId = 0;
-  if (clock.playing) {
-    const dt = lastTime < 0 ? 1 / 60 : Math.min(MAX_DT, (now - lastTime) / 1000);
+  if (anyPlaying()) {
+    const dt = lastTime < 0 ? 1 / 60 : Math.min(MAX_FRAME_DT, (now - lastTime) / 1000);
     lastTime = now;
-    const scaled = dt * clock.timeScale;
-    for (const l of tickListeners) l(scaled);
+    for (const c of clocks) if (c.playing) c.tick(dt);
+  } else {
+    lastTime = -1;
   }
-  // Iterate a snapshot: a render may request another frame.
-  const list = [...dirty];
-  dirty.clear();
-  for (const r of list) r.renderNow();
-  if (clock.playing) schedule();
+  flushRenders();
+  if (anyPlaying()) schedule();
 }
 
 /** Renders everything pending right now (the test hook's frame()). */
 export function flushRenders(): void {
+  // Iterate a snapshot: a render may request another frame.
   const list = [...dirty];
   dirty.clear();
   for (const r of list) r.renderNow();

@@ -4,18 +4,28 @@
  * Scenes draw; they never touch these concerns.
  */
 import { WebGLRenderer } from 'three';
-import { cancelRender, clock, requestRender } from './loop';
+import { cancelRender, requestRender } from './loop';
 
-/** What a lesson's visualizer implements. */
+/** What a lesson's visualizer implements (figureScene in ./figure builds one). */
 export interface Scene<P> {
-  /** Parameters changed: rebuild what depends on them (no render here). */
-  update(params: Readonly<P>): void;
+  /**
+   * Parameters changed: rebuild what depends on them (no render here).
+   * `changed` names the keys that changed, or is null on the first update.
+   * The page calls it only when a key the figure read last time changed.
+   */
+  update(params: Readonly<P>, changed: ReadonlySet<string> | null): void;
   /** Draw one frame; may use several viewports. */
   render(renderer: WebGLRenderer, width: number, height: number): void;
-  /** Optional own animation while the clock plays; return true when something moved. */
-  frame?(dt: number): boolean;
+  /** Compiles the shaders ahead of the first frame, without blocking where the browser allows it. */
+  prepare?(renderer: WebGLRenderer): Promise<void>;
   /** Free every GPU resource and listener the scene created. */
   dispose(): void;
+}
+
+/** Per-figure renderer settings (a GPU pass chain wants its own targets, not the canvas's MSAA). */
+export interface StageOptions {
+  /** Multisampling of the canvas (default true). */
+  antialias?: boolean;
 }
 
 export interface SceneContext<P> {
@@ -25,7 +35,8 @@ export interface SceneContext<P> {
   setParams(patch: Partial<P>): void;
 }
 
-export type SceneFactory<P> = (ctx: SceneContext<P>) => Scene<P>;
+/** Makes a figure's scene; may be async (a mesh or a clip to load): the figure shows a loading state meanwhile. */
+export type SceneFactory<P> = (ctx: SceneContext<P>) => Scene<P> | Promise<Scene<P>>;
 
 export class WebGL2Unavailable extends Error {
   constructor() {
@@ -73,7 +84,9 @@ export class Stage {
   private timingCount = 0;
   private readonly cleanups: (() => void)[] = [];
   private disposed = false;
-  private unsubscribeTick: () => void;
+  /** False while the figure is scrolled out of view: renders wait until it is back. */
+  private visible = true;
+  private missedFrame = false;
 
   /**
    * @param host element the canvas fills (its CSS size decides the canvas size)
@@ -85,22 +98,23 @@ export class Stage {
     readonly host: HTMLElement,
     label: string,
     private readonly onStatus: (message: string | null) => void,
+    options: StageOptions = {},
   ) {
     const canvas = document.createElement('canvas');
     canvas.setAttribute('role', 'img');
     canvas.setAttribute('aria-label', label);
     canvas.tabIndex = 0;
-    const gl = canvas.getContext('webgl2', { antialias: true, alpha: false, powerPreference: 'default' });
+    const antialias = options.antialias ?? true;
+    const gl = canvas.getContext('webgl2', { antialias, alpha: false, powerPreference: 'default' });
     if (!gl) throw new WebGL2Unavailable();
     this.canvas = canvas;
     host.appendChild(canvas);
-    this.renderer = new WebGLRenderer({ canvas, context: gl, antialias: true });
+    this.renderer = new WebGLRenderer({ canvas, context: gl, antialias });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
     this.listen(canvas, 'webglcontextlost', (e) => {
       // preventDefault tells the browser we will handle a restore.
       e.preventDefault();
       this.lost = true;
-      clock.pause();
       this.onStatus('The graphics context was lost (the GPU was reset or is busy). The figure will come back by itself.');
     });
     this.listen(canvas, 'webglcontextrestored', () => {
@@ -111,9 +125,6 @@ export class Stage {
     this.resizeObserver = new ResizeObserver(() => this.resize());
     this.resizeObserver.observe(host);
     this.resize();
-    this.unsubscribeTick = clock.onTick((dt) => {
-      if (this.scene?.frame?.(dt)) this.invalidate();
-    });
     stageStats.active++;
     stageStats.mounted++;
   }
@@ -136,7 +147,19 @@ export class Stage {
 
   /** Asks for a render in the next animation frame (coalesced). */
   invalidate(): void {
-    if (!this.disposed) requestRender(this);
+    if (this.disposed) return;
+    if (this.visible) requestRender(this);
+    else this.missedFrame = true;
+  }
+
+  /** The page tells the stage whether its figure is on screen; an off-screen figure does not render. */
+  setVisible(visible: boolean): void {
+    if (visible === this.visible) return;
+    this.visible = visible;
+    if (visible && this.missedFrame) {
+      this.missedFrame = false;
+      this.invalidate();
+    }
   }
 
   private resize(): void {
@@ -205,7 +228,6 @@ export class Stage {
     if (this.disposed) return;
     this.disposed = true;
     cancelRender(this);
-    this.unsubscribeTick();
     this.resizeObserver.disconnect();
     this.scene?.dispose();
     this.scene = null;

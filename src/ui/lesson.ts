@@ -4,7 +4,7 @@
  * shows) and its plots. The prose lives in lesson.md; each `::: figure id`
  * placeholder there is filled with the figure of the same id.
  */
-import type { SceneFactory } from '../render/stage';
+import type { SceneFactory, StageOptions } from '../render/stage';
 import type { ParamValues, Schema } from './params';
 
 export interface PlotSeries {
@@ -35,6 +35,16 @@ export interface PlotDef<P> {
   summary?(params: Readonly<P>, data: PlotData): string;
 }
 
+/**
+ * A clock: the range parameter that Play advances, and how many seconds one
+ * sweep from min to max takes at speed 1 (looping unless loop is false).
+ */
+export interface ClockDef<K extends string> {
+  param: K;
+  duration: number;
+  loop?: boolean;
+}
+
 export interface FigureDef<P> {
   /** Accessible name of the canvas, also the embed iframe's title. */
   title: string;
@@ -43,6 +53,14 @@ export interface FigureDef<P> {
   /** Parameters whose controls sit under this figure (a parameter under several figures gets a synced control in each). */
   controls: readonly (keyof P & string)[];
   scene: SceneFactory<P>;
+  /** Renderer settings of this figure's canvas (e.g. antialias off for a GPU pass chain). */
+  stage?: StageOptions;
+  /**
+   * This figure's own clock, with its own Play button, when its time is not
+   * the lesson's (a simulation next to a curve). Figures without one that
+   * show the lesson's clock parameter share the lesson's clock.
+   */
+  clock?: ClockDef<keyof P & string>;
   plots?: readonly PlotDef<P>[];
   /** Rows of point-list controls in use now (false hides a row), e.g. attractors up to the degree. */
   activeRows?(params: Readonly<P>): Partial<Record<keyof P & string, readonly boolean[]>>;
@@ -58,7 +76,7 @@ export interface LessonDef<S extends Schema> {
    * The parameter that Play advances (a range), and how many seconds one
    * sweep from min to max takes at time scale 1.
    */
-  clock?: { param: keyof S & string; duration: number; loop?: boolean };
+  clock?: ClockDef<keyof S & string>;
   figures: Readonly<Record<string, FigureDef<ParamValues<S>>>>;
 }
 

@@ -3,17 +3,32 @@
  * scene, controls and plots into the placeholders the build wrote, keeps the
  * URL in step, and exposes the test hook window.__lesson.
  */
-import { clock, flushRenders } from '../render/loop';
+import { Clock, clock as pageClock, flushRenders } from '../render/loop';
 import { Stage, stageStats, WebGL2Unavailable, type Scene, type Snapshot, type StageInfo } from '../render/stage';
 import { createControl, el, type Control } from './controls';
 import { embedSnippet, isEmbed, postHeightToParent } from './embed';
-import type { FigureDef, LessonDef } from './lesson';
+import type { ClockDef, FigureDef, LessonDef } from './lesson';
 import { createPlot, type LivePlot } from './plots';
 import { coerce, defaults, parseQuery, toQuery, type ParamValues, type Schema } from './params';
 import { enhanceQuestions } from './questions';
 
-/** How long the URL waits after the last change before it is rewritten. */
-const URL_DEBOUNCE_MS = 250;
+/** The URL is rewritten at most this often (also while a figure plays). */
+const URL_INTERVAL_MS = 250;
+/** A figure mounts (context, shaders) when it comes this close to the viewport. */
+const MOUNT_MARGIN = '75% 0px';
+/**
+ * Live WebGL contexts the page keeps at most (browsers keep about 16): past
+ * it, figures far from the viewport unmount and mount again when they return.
+ */
+const MAX_LIVE_STAGES = 8;
+
+/** A clock and the range parameter it advances. */
+interface ClockBinding {
+  clock: Clock;
+  param: string;
+  duration: number;
+  loop: boolean;
+}
 
 interface MountedFigure<P> {
   id: string;
@@ -25,6 +40,19 @@ interface MountedFigure<P> {
   plots: LivePlot<P>[];
   readouts: HTMLElement | null;
   status: HTMLElement;
+  /** The clock its transport drives, if it shows one. */
+  binding: ClockBinding | null;
+  /** Parameter keys the figure read since its last update: a change of any other key skips it. */
+  used: Set<string>;
+  /** The parameters as the figure sees them: reads are recorded in `used`. */
+  view: P;
+  /** Near the viewport (mount), and on screen (render). */
+  near: boolean;
+  onScreen: boolean;
+  /** Resolves when the figure has its scene (assets loaded, shaders compiled) and has drawn. */
+  mounting: Promise<void> | null;
+  /** Bumped on every unmount, so a slow async mount that finishes late is dropped. */
+  generation: number;
 }
 
 export interface LessonHook {
@@ -33,7 +61,12 @@ export interface LessonHook {
   schema: Schema;
   figures: string[];
   setParam(name: string, value: unknown): unknown;
+  /** Resolves when every figure near the viewport has mounted, loaded its assets and drawn. */
   ready: Promise<void>;
+  /** Scrolls figure `id` (or every figure in turn) into view; resolves once each has mounted and drawn. */
+  reveal(id?: string): Promise<void>;
+  /** Which figures have a live stage now. */
+  mounted(): string[];
   frame(): Promise<void>;
   snapshot(): Record<string, Snapshot>;
   info(): { figures: Record<string, StageInfo>; stats: typeof stageStats; playing: boolean; webgl2: boolean };
@@ -111,6 +144,13 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     article?.remove();
   }
 
+  const bindClock = (c: Clock, def: ClockDef<string>): ClockBinding => {
+    const spec = schema[def.param];
+    if (spec?.type !== 'range') throw new Error(`Lesson ${lesson.id}: clock parameter "${def.param}" must be a range.`);
+    return { clock: c, param: def.param, duration: def.duration, loop: def.loop ?? true };
+  };
+  const lessonBinding = lesson.clock ? bindClock(pageClock, lesson.clock) : null;
+
   // Controls: a parameter listed by several figures gets one control in each, kept in step.
   const controls = new Map<string, Control[]>();
   const figures: MountedFigure<P>[] = [];
@@ -122,7 +162,8 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     const status = el('p', { class: 'figure-status', role: 'status', 'aria-live': 'polite' });
     stageHost.after(status);
     const panel = el('div', { class: 'controls', role: 'group', 'aria-label': `Controls: ${def.title}` });
-    if (lesson.clock && def.controls.includes(lesson.clock.param)) panel.append(transport(lesson.clock.param));
+    const binding = def.clock ? bindClock(new Clock(), def.clock) : lessonBinding && def.controls.includes(lessonBinding.param) ? lessonBinding : null;
+    if (binding) panel.append(transport(binding, id));
     for (const name of def.controls) {
       const spec = schema[name];
       if (!spec) {
@@ -140,15 +181,24 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
       readouts = el('dl', { class: 'readouts', 'aria-live': 'polite' });
       side.prepend(readouts);
     }
-    figures.push({ id, def, root, stageHost, stage: null, scene: null, plots: [], readouts, status });
+    const used = new Set<string>();
+    const view = new Proxy(values, {
+      get(target, key) {
+        if (typeof key === 'string') used.add(key);
+        return (target as Record<string | symbol, unknown>)[key];
+      },
+    }) as P;
+    figures.push({ id, def, root, stageHost, stage: null, scene: null, plots: [], readouts, status, binding, used, view, near: false, onScreen: false, mounting: null, generation: 0 });
   }
 
-  function transport(param: string): HTMLElement {
+  function transport(binding: ClockBinding, figureId: string): HTMLElement {
+    const { clock, param } = binding;
     const bar = el('div', { class: 'transport', role: 'group', 'aria-label': 'Playback' });
     const play = el('button', { type: 'button', class: 'transport-play', 'aria-pressed': 'false' }, 'Play');
     const step = el('button', { type: 'button' }, 'Step');
     const rewind = el('button', { type: 'button' }, 'Rewind');
-    const speedId = `speed-${param}`;
+    // One speed slider per figure: ids stay unique on the page.
+    const speedId = `speed-${figureId}`;
     const speedWrap = el('div', { class: 'control control-range transport-speed' });
     const speed = el('input', { type: 'range', id: speedId, min: '0.1', max: '3', step: '0.1', value: String(clock.timeScale) });
     const speedOut = el('output', { for: speedId, 'aria-hidden': 'true' });
@@ -246,9 +296,13 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     const url = `${location.pathname}${q ? `?${q}` : ''}${location.hash}`;
     if (url !== `${location.pathname}${location.search}${location.hash}`) history.replaceState(history.state, '', url);
   };
+  // Throttled, not debounced: a clock ticking every frame must not keep postponing an edit.
   const scheduleUrl = () => {
-    clearTimeout(urlTimer);
-    urlTimer = window.setTimeout(writeUrl, URL_DEBOUNCE_MS);
+    if (urlTimer) return;
+    urlTimer = window.setTimeout(() => {
+      urlTimer = 0;
+      writeUrl();
+    }, URL_INTERVAL_MS);
   };
 
   /** The one way any value changes: validated, shown, rendered, written to the URL. */
@@ -263,26 +317,44 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     (values as Record<string, unknown>)[name] = value;
     // A control shows its own edit already; a clamped or snapped edit is shown back.
     for (const c of controls.get(name) ?? []) c.set(value);
-    refresh(name === lesson.clock?.param);
+    refresh(name, isClockParam(name));
     scheduleUrl();
     return value;
   }
+
+  const isClockParam = (name: string) => figures.some((f) => f.binding?.param === name) || lessonBinding?.param === name;
 
   /** While the clock plays, readouts (DOM text) refresh at most this often. */
   const READOUT_INTERVAL_MS = 100;
   let lastReadouts = 0;
 
-  function refresh(onlyClock: boolean) {
+  const changedSets = new Map<string, ReadonlySet<string>>();
+  const changedSet = (name: string) => {
+    let set = changedSets.get(name);
+    if (!set) changedSets.set(name, (set = new Set([name])));
+    return set;
+  };
+
+  /** Brings the figures that use `name` up to date (all figures when name is null). */
+  function refresh(name: string | null, onlyClock: boolean) {
     const now = performance.now();
     const readouts = !onlyClock || now - lastReadouts >= READOUT_INTERVAL_MS;
     if (readouts) lastReadouts = now;
+    const changed = name === null ? null : changedSet(name);
     for (const f of figures) {
-      f.scene?.update(values);
-      f.stage?.invalidate();
-      for (const p of f.plots) p.update(values, !onlyClock);
-      if (readouts && f.readouts && f.def.readouts) writeReadouts(f.readouts, f.def.readouts(values));
+      // A figure whose last update and render did not read the key cannot look different.
+      if (name !== null && f.used.size > 0 && !f.used.has(name)) continue;
+      updateFigure(f, changed, !onlyClock, readouts);
     }
     if (!onlyClock) showActiveRows();
+  }
+
+  function updateFigure(f: MountedFigure<P>, changed: ReadonlySet<string> | null, fullPlots: boolean, readouts: boolean) {
+    f.used.clear();
+    f.scene?.update(f.view, changed);
+    f.stage?.invalidate();
+    for (const p of f.plots) p.update(f.view, fullPlots);
+    if (readouts && f.readouts && f.def.readouts) writeReadouts(f.readouts, f.def.readouts(f.view));
   }
 
   /** Rewrites readout text in place; nodes are made only when the list changes length. */
@@ -312,17 +384,15 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     }
   }
 
-  // On pause, the readouts catch up with the last frame.
-  clock.changed.add(() => {
-    if (clock.playing) return;
-    for (const f of figures) if (f.readouts && f.def.readouts) writeReadouts(f.readouts, f.def.readouts(values));
-  });
-
-  // The clock parameter advances while playing.
-  if (lesson.clock) {
-    const { param, duration, loop = true } = lesson.clock;
-    const spec = schema[param];
-    if (spec?.type !== 'range') throw new Error(`Lesson ${lesson.id}: clock parameter "${param}" must be a range.`);
+  // Each clock advances its parameter while it plays; on pause, the readouts catch up.
+  const bindings = new Set<ClockBinding>([...(lessonBinding ? [lessonBinding] : []), ...figures.flatMap((f) => (f.binding ? [f.binding] : []))]);
+  for (const b of bindings) {
+    const { clock, param, duration, loop } = b;
+    const spec = schema[param] as { min: number; max: number };
+    clock.changed.add(() => {
+      if (clock.playing) return;
+      for (const f of figures) if (f.readouts && f.def.readouts) writeReadouts(f.readouts, f.def.readouts(f.view));
+    });
     clock.onTick((dt) => {
       let v = (values[param] as number) + (dt * (spec.max - spec.min)) / duration;
       if (v > spec.max) {
@@ -334,21 +404,16 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
       }
       (values as Record<string, unknown>)[param] = v;
       for (const c of controls.get(param) ?? []) c.set(Number(v.toFixed(6)));
-      refresh(true);
+      refresh(param, true);
       scheduleUrl();
     });
   }
 
-  function mountFigure(f: MountedFigure<P>) {
-    f.stageHost.querySelector('.figure-placeholder')?.remove();
-    try {
-      f.stage = new Stage(f.stageHost, `${f.def.title}. ${f.def.description}`, (m) => {
-        f.status.textContent = m ?? '';
-        f.root.classList.toggle('figure-lost', m !== null);
-      });
-    } catch (e) {
-      if (!(e instanceof WebGL2Unavailable)) throw e;
-      webgl2 = false;
+  /** Shows the WebGL2 fallback in every figure that has none yet (the first failed mount decides for the page). */
+  function showFallbacks() {
+    webgl2 = false;
+    for (const f of figures) {
+      if (f.root.classList.contains('figure-no-webgl')) continue;
       f.stageHost.replaceChildren(
         el(
           'p',
@@ -358,47 +423,149 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
         ),
       );
       f.root.classList.add('figure-no-webgl');
+      mountPlots(f);
     }
-    if (f.stage) {
-      const stage = f.stage;
-      f.scene = f.def.scene({
-        stage,
-        params: values,
-        setParams: (patch) => {
-          for (const [k, v] of Object.entries(patch)) setParam(k, v, 'scene');
-        },
-      });
-      f.scene.update(values);
-      stage.setScene(f.scene as Scene<unknown>);
-    }
-    // Plots work without WebGL: they are 2D.
+  }
+
+  /** Plots and readouts work without WebGL: they are 2D. */
+  function mountPlots(f: MountedFigure<P>) {
     if (f.plots.length === 0 && f.def.plots) {
       const side = f.root.querySelector<HTMLElement>('[data-side]')!;
       const box = el('div', { class: 'plots' });
       for (const def of f.def.plots) {
-        const p = createPlot<P>(def, values);
+        const p = createPlot<P>(def, f.view);
         f.plots.push(p);
         box.append(p.element);
       }
       side.append(box);
     }
-    if (f.readouts && f.def.readouts) writeReadouts(f.readouts, f.def.readouts(values));
+    if (f.readouts && f.def.readouts) writeReadouts(f.readouts, f.def.readouts(f.view));
+  }
+
+  /** Creates the figure's stage and scene (maybe async), compiles its shaders, draws once. */
+  function mountFigure(f: MountedFigure<P>): Promise<void> {
+    if (f.mounting) return f.mounting;
+    if (!webgl2) {
+      f.mounting = Promise.resolve();
+      return f.mounting;
+    }
+    const generation = f.generation;
+    f.stageHost.querySelector('.figure-placeholder')?.remove();
+    let stage: Stage;
+    try {
+      stage = new Stage(
+        f.stageHost,
+        `${f.def.title}. ${f.def.description}`,
+        (m) => {
+          f.status.textContent = m ?? '';
+          f.root.classList.toggle('figure-lost', m !== null);
+        },
+        f.def.stage,
+      );
+    } catch (e) {
+      if (!(e instanceof WebGL2Unavailable)) throw e;
+      showFallbacks();
+      f.mounting = Promise.resolve();
+      return f.mounting;
+    }
+    f.stage = stage;
+    stage.setVisible(f.onScreen || embed);
+    mountPlots(f);
+    f.root.classList.add('figure-loading');
+    f.status.textContent = 'Loading the figure…';
+    const ctx = {
+      stage,
+      params: f.view,
+      setParams: (patch: Partial<P>) => {
+        for (const [k, v] of Object.entries(patch)) setParam(k, v, 'scene');
+      },
+    };
+    f.mounting = (async () => {
+      let scene: Scene<P>;
+      try {
+        scene = await f.def.scene(ctx);
+        await scene.prepare?.(stage.renderer);
+      } catch (e) {
+        if (f.generation !== generation) return;
+        console.error(e);
+        f.root.classList.remove('figure-loading');
+        f.status.textContent = `This figure could not be loaded (${(e as Error).message ?? e}). The text of the lesson is all here.`;
+        return;
+      }
+      if (f.generation !== generation) {
+        // Unmounted while loading: this scene was never shown.
+        scene.dispose();
+        return;
+      }
+      f.scene = scene;
+      f.root.classList.remove('figure-loading');
+      if (f.status.textContent === 'Loading the figure…') f.status.textContent = '';
+      f.used.clear();
+      scene.update(f.view, null);
+      stage.setScene(scene as Scene<unknown>);
+      stage.renderNow();
+    })();
+    return f.mounting;
   }
 
   function unmountFigure(f: MountedFigure<P>) {
+    f.generation++;
+    f.mounting = null;
     f.stage?.dispose();
     f.stage = null;
     f.scene = null;
+    f.used.clear();
   }
 
-  for (const f of figures) mountFigure(f);
+  const liveCount = () => figures.filter((f) => f.stage).length;
+
+  /** Unmounts figures far from the viewport while more stages live than the budget allows. */
+  function trimStages() {
+    for (const f of figures) {
+      if (liveCount() <= MAX_LIVE_STAGES) return;
+      if (f.stage && !f.near) unmountFigure(f);
+    }
+  }
+
+  // Mount near the viewport; render only on screen (a figure off screen keeps its state, draws when back).
+  const nearObserver = new IntersectionObserver(
+    (entries) => {
+      for (const e of entries) {
+        const f = figures.find((x) => x.root === e.target);
+        if (!f) continue;
+        f.near = e.isIntersecting;
+        if (f.near) void mountFigure(f);
+      }
+      trimStages();
+    },
+    { rootMargin: MOUNT_MARGIN },
+  );
+  const screenObserver = new IntersectionObserver((entries) => {
+    for (const e of entries) {
+      const f = figures.find((x) => x.stageHost === e.target);
+      if (!f) continue;
+      f.onScreen = e.isIntersecting;
+      f.stage?.setVisible(f.onScreen);
+    }
+  });
+
+  // Figures near the first screen mount at once (the observers answer a frame later).
+  const firstScreen = window.innerHeight * 1.75;
+  for (const f of figures) {
+    const r = f.root.getBoundingClientRect();
+    f.onScreen = r.bottom > 0 && r.top < window.innerHeight;
+    f.near = embed || (r.bottom > -firstScreen && r.top < firstScreen);
+    if (f.near) void mountFigure(f);
+    nearObserver.observe(f.root);
+    screenObserver.observe(f.stageHost);
+  }
   showActiveRows();
   for (const n of notices) notify(n.message);
   enhanceQuestions(main);
   makeWideMathFocusable(main);
   if (embed) postHeightToParent();
 
-  // Print: a still image of each figure replaces its canvas.
+  // Print: a still image of each mounted figure replaces its canvas.
   window.addEventListener('beforeprint', () => {
     for (const f of figures) {
       if (!f.stage) continue;
@@ -413,11 +580,28 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
 
   // Start playing unless the reader prefers less motion or the URL pinned the time.
   const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
-  if (lesson.clock && !reduced && !query.has(lesson.clock.param) && webgl2) clock.play();
+  for (const b of bindings) if (!reduced && !query.has(b.param) && webgl2) b.clock.play();
 
-  const ready = nextFrame().then(() => {
+  const mountedNow = () => Promise.all(figures.filter((f) => f.mounting).map((f) => f.mounting));
+  const ready = nextFrame()
+    .then(mountedNow)
+    .then(() => {
+      flushRenders();
+    });
+
+  async function reveal(id?: string) {
+    const list = id === undefined ? figures : figures.filter((f) => f.id === id);
+    if (id !== undefined && list.length === 0) throw new Error(`reveal: no figure ${JSON.stringify(id)}`);
+    for (const f of list) {
+      f.root.scrollIntoView({ block: 'center', behavior: 'instant' });
+      f.near = true;
+      f.onScreen = true;
+      await mountFigure(f);
+      f.stage?.setVisible(true);
+    }
+    await nextFrame();
     flushRenders();
-  });
+  }
 
   window.__lesson = {
     id: lesson.id,
@@ -428,24 +612,27 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     figures: figures.map((f) => f.id),
     setParam: (name, value) => setParam(name, value, 'hook'),
     ready,
+    reveal,
+    mounted: () => figures.filter((f) => f.stage).map((f) => f.id),
     async frame() {
+      await mountedNow();
       for (const f of figures) f.stage?.renderNow();
       await nextFrame();
     },
     snapshot() {
       const out: Record<string, Snapshot> = {};
-      for (const f of figures) if (f.stage) out[f.id] = f.stage.snapshot();
+      for (const f of figures) if (f.stage && f.scene) out[f.id] = f.stage.snapshot();
       return out;
     },
     info() {
       const out: Record<string, StageInfo> = {};
       for (const f of figures) if (f.stage) out[f.id] = f.stage.info();
-      return { figures: out, stats: { ...stageStats }, playing: clock.playing, webgl2 };
+      return { figures: out, stats: { ...stageStats }, playing: [...bindings].some((b) => b.clock.playing), webgl2 };
     },
     async remount() {
       for (const f of figures) unmountFigure(f);
       await nextFrame();
-      for (const f of figures) mountFigure(f);
+      await Promise.all(figures.map((f) => mountFigure(f)));
       await nextFrame();
       flushRenders();
     },
