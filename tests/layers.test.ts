@@ -1,6 +1,6 @@
 /**
- * The import rules of DESIGN.md, enforced: core imports only gl-matrix (and
- * itself), render never imports ui, ui never imports lessons, nothing imports
+ * The import rules of docs/architecture.md, enforced: core imports only
+ * itself, render never imports ui, ui never imports lessons, nothing imports
  * build at run time.
  */
 import { readdirSync, readFileSync, statSync } from 'node:fs';
@@ -32,10 +32,10 @@ function layerOf(file: string, spec: string): string {
 }
 
 const allowed: Record<string, (layer: string) => boolean> = {
-  'src/core': (l) => l === 'src/core' || l === 'gl-matrix',
+  'src/core': (l) => l === 'src/core',
   'src/render': (l) => ['src/core', 'src/render', 'three'].includes(l),
   'src/ui': (l) => ['src/core', 'src/render', 'src/ui', 'three', 'uplot'].includes(l),
-  lessons: (l) => ['src/core', 'src/render', 'src/ui', 'lessons', 'three', 'gl-matrix'].includes(l),
+  lessons: (l) => ['src/core', 'src/render', 'src/ui', 'lessons', 'three'].includes(l),
 };
 
 describe('layers only import downward', () => {

@@ -30,6 +30,7 @@
  */
 
 import { fromAxisAngle, multiply, toMat3, type Mat3, type Quat, type Vec3 } from './quaternion';
+import { EPS_INPUT } from './tolerance';
 
 /** One of the twelve supported Tait–Bryan sequences (lowercase extrinsic, uppercase intrinsic). */
 export type EulerSequence =
@@ -442,11 +443,11 @@ export function quatToEuler(out: EulerAngles, q: ArrayLike<number>, seq: EulerSe
  * Number of independent rotation directions the gimbal of these angles still
  * has: 2 when the middle angle is at a lock, |cos(angles[1])| ≤ tolerance
  * (i.e. angles[1] within about `tolerance` radians of ±π/2 modulo 2π), else 3.
- * `tolerance` is dimensionless, default 1e-6.
+ * `tolerance` is dimensionless, default {@link EPS_INPUT} (1e-6).
  *
  * @throws RangeError for an unsupported sequence.
  */
-export function degreesOfFreedom(angles: ArrayLike<number>, seq: EulerSequence, tolerance = 1e-6): 2 | 3 {
+export function degreesOfFreedom(angles: ArrayLike<number>, seq: EulerSequence, tolerance = EPS_INPUT): 2 | 3 {
   info(seq); // validates seq; every Tait–Bryan sequence locks on its middle angle
   return Math.abs(Math.cos(angles[1])) <= tolerance ? 2 : 3;
 }
@@ -516,7 +517,7 @@ const PAIR_EXTRINSIC: readonly [number, number] = Object.freeze([2, 0] as [numbe
 export function lockedAxisPair(
   angles: ArrayLike<number>,
   seq: EulerSequence,
-  tolerance = 1e-6,
+  tolerance = EPS_INPUT,
 ): readonly [number, number] | null {
   if (degreesOfFreedom(angles, seq, tolerance) === 3) return null;
   return info(seq).intrinsic ? PAIR_INTRINSIC : PAIR_EXTRINSIC;

@@ -14,6 +14,8 @@
  * may alias `out`; nothing allocates. Core math is Float64.
  */
 
+import { EPS64, EPS_INPUT, SAFE_SQ_MAX, SAFE_SQ_MIN } from './tolerance';
+
 /** A quaternion `[x, y, z, w]` written by a function (Float64 storage). */
 export type Quat = Float64Array | number[];
 /** A 3-vector `[x, y, z]` written by a function. */
@@ -25,12 +27,12 @@ export type Mat3 = Float64Array | number[];
  * Default tolerance of {@link isRotationMatrix} and {@link fromMat3}: the
  * largest allowed |MᵀM − I| entry and |det M − 1| (dimensionless).
  */
-export const ROTATION_MATRIX_TOLERANCE = 1e-6;
+export const ROTATION_MATRIX_TOLERANCE = EPS_INPUT;
 
 /**
  * Default tolerance of {@link equalsRotation}, per component (dimensionless).
  */
-export const EQUALS_EPSILON = 1e-9;
+export const EQUALS_EPSILON = EPS64;
 
 /**
  * Threshold under which {@link fromMat3Slides} treats s = ½√(trace + 1) as
@@ -38,11 +40,10 @@ export const EQUALS_EPSILON = 1e-9;
  */
 export const SLIDES_NEAR_ZERO_S = 1e-6;
 
-// Squared norms inside (SQ_MIN, SQ_MAX) are safe to square-root and divide by:
-// no underflow to 0 or denormals and no overflow. Outside, functions take a
-// rescaled slow path.
-const SQ_MIN = 1e-280;
-const SQ_MAX = 1e280;
+// Squared norms inside (SQ_MIN, SQ_MAX) are safe to square-root and divide by
+// (see tolerance.ts); outside, functions take a rescaled slow path.
+const SQ_MIN = SAFE_SQ_MIN;
+const SQ_MAX = SAFE_SQ_MAX;
 
 /** Creates the identity quaternion `[0, 0, 0, 1]` (new Float64Array). */
 export function create(): Float64Array {

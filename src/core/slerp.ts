@@ -17,6 +17,7 @@
  */
 
 import { angleBetween, type Quat } from './quaternion';
+import { EPS64, SAFE_SQ_MAX, SAFE_SQ_MIN } from './tolerance';
 
 /** The three interpolation schemes the lesson compares. */
 export type InterpolationMethod = 'lerp' | 'nlerp' | 'slerp';
@@ -34,7 +35,7 @@ export const SLERP_NLERP_THRESHOLD = 1e-6;
  * treated as zero: a and b are (anti)parallel and the plane through them is
  * not unique, so a documented perpendicular a·k (see {@link slerp}) is used.
  */
-export const PARALLEL_EPSILON = 1e-9;
+export const PARALLEL_EPSILON = EPS64;
 
 // Scratch for angleTurned / quatNormAt (never escapes; no allocation per call).
 const scratch = new Float64Array(4);
@@ -73,7 +74,7 @@ function nlerpSigned(
   let z = u * az + t * bz;
   let w = u * aw + t * bw;
   let n2 = x * x + y * y + z * z + w * w;
-  if (!(n2 > 1e-280 && n2 < 1e280)) {
+  if (!(n2 > SAFE_SQ_MIN && n2 < SAFE_SQ_MAX)) {
     // Numerical branch: a tiny, zero or huge chord (or NaN).
     const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w));
     if (m === 0) {

@@ -1,11 +1,10 @@
-/** Seeded pseudo-random numbers (mulberry32) so random scenes reproduce. */
+/** Seeded pseudo-random numbers for tests: the core's one generator (src/core/random.ts). */
+import { createRandom } from '../../src/core/random';
+
+export { createRandom, seedFromString, type Random } from '../../src/core/random';
+
+/** A function drawing numbers in [0, 1) from the core's mulberry32 seeded with seed. */
 export function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
+  const r = createRandom(seed);
+  return () => r.next();
 }

@@ -1,9 +1,7 @@
-/** Tolerances used by every test: one place, never scattered literals. */
+/** Tolerances used by every test: the core's, from one place (src/core/tolerance.ts). */
+import { EPS64 } from '../../src/core/tolerance';
 
-/** Float64 round-off after a handful of operations. */
-export const EPS64 = 1e-9;
-/** Float32 round-off, or float64 after long iterative chains. */
-export const EPS32 = 1e-5;
+export { EPS32, EPS64, EPS_INPUT } from '../../src/core/tolerance';
 
 /** Fixed seed for fast-check so a failure reproduces; printed in test names. */
 export const SEED = 20261214;
