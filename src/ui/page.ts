@@ -442,13 +442,25 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     if (f.readouts && f.def.readouts) writeReadouts(f.readouts, f.def.readouts(f.view));
   }
 
-  /** Creates the figure's stage and scene (maybe async), compiles its shaders, draws once. */
+  /**
+   * Mounts figures one at a time with a yield to the page between them, so
+   * that no single task compiles every figure's shaders (software GL has no
+   * parallel shader compilation: KHR_parallel_shader_compile is missing there).
+   */
+  let mountQueue: Promise<void> = Promise.resolve();
+  const yieldToPage = () => new Promise<void>((r) => setTimeout(r, 0));
   function mountFigure(f: MountedFigure<P>): Promise<void> {
     if (f.mounting) return f.mounting;
-    if (!webgl2) {
-      f.mounting = Promise.resolve();
-      return f.mounting;
-    }
+    const generation = f.generation;
+    const run = mountQueue.then(yieldToPage).then(() => (f.generation === generation ? mountNow(f) : undefined));
+    mountQueue = run.catch(() => undefined);
+    f.mounting = run;
+    return run;
+  }
+
+  /** Creates the figure's stage and scene (maybe async), compiles its shaders, draws once. */
+  function mountNow(f: MountedFigure<P>): Promise<void> | undefined {
+    if (!webgl2) return;
     const generation = f.generation;
     f.stageHost.querySelector('.figure-placeholder')?.remove();
     let stage: Stage;
@@ -465,8 +477,7 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     } catch (e) {
       if (!(e instanceof WebGL2Unavailable)) throw e;
       showFallbacks();
-      f.mounting = Promise.resolve();
-      return f.mounting;
+      return;
     }
     f.stage = stage;
     stage.setVisible(f.onScreen || embed);
@@ -480,7 +491,7 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
         for (const [k, v] of Object.entries(patch)) setParam(k, v, 'scene');
       },
     };
-    f.mounting = (async () => {
+    return (async () => {
       let scene: Scene<P>;
       try {
         scene = await f.def.scene(ctx);
@@ -505,7 +516,6 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
       stage.setScene(scene as Scene<unknown>);
       stage.renderNow();
     })();
-    return f.mounting;
   }
 
   function unmountFigure(f: MountedFigure<P>) {

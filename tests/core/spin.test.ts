@@ -19,8 +19,8 @@ describe('integrateExact', () => {
       fc.property(unit, fc.double({ min: -10, max: 10, noNaN: true }), fc.integer({ min: 1, max: 50 }), (axis, rate, n) => {
         const dt = 1 / 30;
         const omega = axis.map((a) => a * rate);
-        let q = new Float64Array([0, 0, 0, 1]);
-        for (let i = 0; i < n; i++) q = integrateExact(q, q, omega, dt) as Float64Array;
+        const q = new Float64Array([0, 0, 0, 1]);
+        for (let i = 0; i < n; i++) expect(integrateExact(q, q, omega, dt)).toBe(q);
         const t = new Quaternion().setFromAxisAngle(new Vector3(...axis), rate * n * dt);
         expect(angleBetween(q, [t.x, t.y, t.z, t.w])).toBeLessThan(1e-7);
         expect(norm(q)).toBeCloseTo(1, 12);
