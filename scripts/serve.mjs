@@ -8,10 +8,14 @@
  *
  * Directory URLs serve their index.html (a directory without its trailing
  * slash is redirected to it, or relative links would break); anything else
- * that is not a file under dir is a 404. GET and HEAD only.
+ * that is not a file under dir is a 404. GET and HEAD only. With --gzip,
+ * text is sent gzip-compressed to clients that accept it, as static hosts do
+ * (what Lighthouse measures); the tests leave it off (loopback needs no
+ * compression, and it costs CPU).
  */
 import { createReadStream, statSync } from 'node:fs';
 import { createServer } from 'node:http';
+import { createGzip } from 'node:zlib';
 import { extname, join, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -43,10 +47,10 @@ function fileStat(path) {
 }
 
 /**
- * @param {{ root?: string, base?: string, port?: number, host?: string, quiet?: boolean }} [options]
+ * @param {{ root?: string, base?: string, port?: number, host?: string, quiet?: boolean, gzip?: boolean }} [options]
  * @returns {Promise<{ url: string, port: number, close(): Promise<void> }>} url ends with the base, e.g. http://127.0.0.1:41234/course/
  */
-export function serve({ root = 'dist', base = '/course/', port = 0, host = '127.0.0.1', quiet = true } = {}) {
+export function serve({ root = 'dist', base = '/course/', port = 0, host = '127.0.0.1', quiet = true, gzip = false } = {}) {
   const dir = resolve(root);
   const prefix = `/${base.replace(/^\/+|\/+$/g, '')}/`.replace(/^\/\/$/, '/');
   if (!fileStat(dir)?.isDirectory()) return Promise.reject(new Error(`serve: ${dir} is not a directory (run the build first)`));
@@ -88,17 +92,17 @@ export function serve({ root = 'dist', base = '/course/', port = 0, host = '127.
     // also lets Chromium reuse compiled code across the tests' many page loads).
     // Pages are revalidated every time.
     const immutable = /^assets\//.test(rel) && /-[\w-]{8,}\.\w+$/.test(rel);
+    const compress = gzip && /^(text\/|application\/json|image\/svg)/.test(type) && /\bgzip\b/.test(String(req.headers['accept-encoding'] ?? ''));
     res.writeHead(200, {
       'content-type': type,
-      'content-length': String(st.size),
+      ...(compress ? { 'content-encoding': 'gzip', vary: 'accept-encoding' } : { 'content-length': String(st.size) }),
       'cache-control': immutable ? 'public, max-age=31536000, immutable' : 'no-cache',
       'x-content-type-options': 'nosniff',
     });
     if (!quiet) process.stderr.write(`200 ${req.method} ${req.url}\n`);
     if (req.method === 'HEAD') return res.end();
-    createReadStream(file)
-      .on('error', () => res.destroy())
-      .pipe(res);
+    const stream = createReadStream(file).on('error', () => res.destroy());
+    (compress ? stream.pipe(createGzip()) : stream).pipe(res);
   });
   // Many short page loads in a row: keep-alive sockets must not pile up.
   server.keepAliveTimeout = 2000;
@@ -134,9 +138,10 @@ if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
   const port = Number(opt('port', process.env.PORT ?? '4321'));
   const host = opt('host', '127.0.0.1');
   const quiet = !args.includes('--verbose');
+  const gzip = args.includes('--gzip');
   const root = args.find((a) => !a.startsWith('--')) ?? 'dist';
   try {
-    const s = await serve({ root, base, port, host, quiet });
+    const s = await serve({ root, base, port, host, quiet, gzip });
     process.stdout.write(`Serving ${resolve(root)} at ${s.url}\n`);
     const stop = () => s.close().then(() => process.exit(0));
     process.on('SIGINT', stop);
