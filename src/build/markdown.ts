@@ -11,17 +11,21 @@
  *   :::                            - [x] right :: feedback      :::
  *                                  > explanation
  *                                  :::
+ *
+ * A source reference is module.fn (src/core), ./file.fn (the lesson's own
+ * folder), or path/file.glsl[#fn] (a shader under src/render): see source.ts.
  */
 import MarkdownIt from 'markdown-it';
 
 type Markdown = InstanceType<typeof MarkdownIt>;
 import temml from 'temml';
-import { coreSource } from './source.ts';
+import { dirname } from 'node:path';
+import { resolveSource } from './source.ts';
 
 export interface RenderContext {
   /** Repository root, to find src/core. */
   root: string;
-  /** For error messages. */
+  /** The lesson.md path from the root: error messages, and the folder of "./" source references. */
   file: string;
 }
 
@@ -161,13 +165,11 @@ function renderFigure(id: string, block: string[], md: Markdown, ctx: RenderCont
     else caption.push(line);
   }
   const listings = sources.map((ref) => {
-    const [module, name] = ref.split('.');
-    if (!module || !name) throw new Error(`${where}: source "${ref}" must be module.function`);
-    const { file, html } = coreSource(ctx.root, module, name, where);
+    const { name, file, language, html } = resolveSource(ctx.root, ref, dirname(ctx.file), where);
     return (
       `<details class="source-view"><summary>Read the code: <code>${escapeHtml(name)}</code> ` +
       `<span class="source-file">${escapeHtml(file)}</span></summary>` +
-      `<pre><code class="hljs language-typescript">${html}</code></pre></details>`
+      `<pre><code class="hljs language-${language}">${html}</code></pre></details>`
     );
   });
   const cap = caption.join('\n').trim();

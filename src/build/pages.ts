@@ -217,3 +217,33 @@ export function writePages(
   }
   return { inputs, lessons };
 }
+
+/**
+ * Kit test pages: e2e/kit/<name>.ts becomes e2e/kit/<name>.html, a bare page
+ * under the same CSP as a lesson that runs the entry (render-layer code driven
+ * by an e2e spec through a hook such as window.__kit). Built only when
+ * COURSE_KIT_PAGES=1, so the published site never carries them.
+ */
+export function writeKitPages(root: string, csp = true): Record<string, string> {
+  withCsp = csp;
+  const dir = join(root, 'e2e', 'kit');
+  const inputs: Record<string, string> = {};
+  if (!existsSync(dir)) return inputs;
+  for (const entry of readdirSync(dir).sort()) {
+    const m = /^([a-z][a-z0-9-]*)\.ts$/.exec(entry);
+    if (!m) continue;
+    const file = join(dir, `${m[1]}.html`);
+    writeFileSync(
+      file,
+      `${head(`Kit test: ${m[1]} · ${SITE_TITLE}`, `Test page of the figure kit: ${m[1]}`)}
+<body class="kit-page">
+<main id="main" data-kit="${m[1]}"><h1>Kit test: ${escapeHtml(m[1])}</h1></main>
+<script type="module" src="./${entry}"></script>
+</body>
+</html>
+`,
+    );
+    inputs[`e2e/kit/${m[1]}`] = file;
+  }
+  return inputs;
+}

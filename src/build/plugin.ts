@@ -6,7 +6,7 @@
 import { readFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import type { Plugin } from 'vite';
-import { writePages } from './pages.ts';
+import { writeKitPages, writePages } from './pages.ts';
 
 export function lessonsPlugin(root: string): Plugin {
   const courseUrl = process.env.COURSE_URL ?? '../../';
@@ -18,12 +18,15 @@ export function lessonsPlugin(root: string): Plugin {
       csp = env.command === 'build';
       const generated = writePages(root, courseUrl, csp);
       lessons = generated.lessons;
-      return { build: { rollupOptions: { input: generated.inputs } } };
+      // Kit test pages (e2e/kit/*.ts) only for the e2e build, never for the published site.
+      const kit = process.env.COURSE_KIT_PAGES === '1' ? writeKitPages(root, csp) : {};
+      return { build: { rollupOptions: { input: { ...generated.inputs, ...kit } } } };
     },
     configureServer(server) {
       const regenerate = (file: string) => {
         const rel = relative(root, file);
-        if (!/^lessons\/[^/]+\/lesson\.md$/.test(rel) && !/^src\/core\/.+\.ts$/.test(rel)) return;
+        // What `source:` listings read: lesson prose and files, core modules, shaders.
+        if (!/^lessons\/[^/]+\/[^/]+\.(md|ts|glsl)$/.test(rel) && !/^src\/core\/.+\.ts$/.test(rel) && !/^src\/render\/.+\.glsl$/.test(rel)) return;
         try {
           lessons = writePages(root, courseUrl, csp).lessons;
           server.ws.send({ type: 'full-reload' });
