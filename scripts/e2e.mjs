@@ -58,6 +58,8 @@ if (skipBuild && fixedOut && existsSync(join(outDir, 'index.html'))) {
   section(`e2e: build skipped (reusing ${outDir})`);
 } else {
   section(`e2e: vite build → ${outDir}`);
+  // The e2e build also emits the kit test pages (e2e/kit/*.ts); the published site never does.
+  process.env.COURSE_KIT_PAGES = '1';
   const { build } = await import('vite');
   try {
     await build({ root, logLevel: 'warn', build: { outDir, emptyOutDir: true } });

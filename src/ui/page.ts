@@ -499,8 +499,12 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
       } catch (e) {
         if (f.generation !== generation) return;
         console.error(e);
+        // No half-built figure: free the context and say what went wrong where the figure was.
+        stage.dispose();
+        f.stage = null;
         f.root.classList.remove('figure-loading');
         f.status.textContent = `This figure could not be loaded (${(e as Error).message ?? e}). The text of the lesson is all here.`;
+        f.stageHost.replaceChildren(el('p', { class: 'figure-fallback' }, `What the figure shows: ${f.def.description}`));
         return;
       }
       if (f.generation !== generation) {

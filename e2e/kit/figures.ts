@@ -1,0 +1,82 @@
+/**
+ * Kit test page for the figure lifecycle (built only with COURSE_KIT_PAGES=1):
+ * a lesson of two figures whose scene factories are async. "slow" waits for
+ * the test to release its asset (`window.__kitRelease()`), then loads a real
+ * file from the site; "broken" rejects. e2e/figures.spec.ts checks the
+ * loading state, that `__lesson.ready` waits for the asset, and the message.
+ */
+import { figureScene } from '../../src/render/figure';
+import { Discs } from '../../src/render/gizmos2d';
+import { palette } from '../../src/render/theme';
+import { View2D } from '../../src/render/view';
+import { defineLesson } from '../../src/ui/lesson';
+import { mountLessonPage } from '../../src/ui/page';
+import type { ParamValues } from '../../src/ui/params';
+
+const params = {
+  count: { type: 'range', label: 'Discs', min: 1, max: 12, step: 1, default: 5 },
+} as const;
+type Params = ParamValues<typeof params>;
+
+let release!: () => void;
+const gate = new Promise<void>((r) => (release = r));
+declare global {
+  interface Window {
+    __kitRelease?: () => void;
+  }
+}
+window.__kitRelease = () => release();
+
+const lesson = defineLesson({
+  id: 'kit-figures',
+  params,
+  figures: {
+    slow: {
+      title: 'A figure with an asset',
+      description: 'Discs in a row, as many as the asset and the slider say.',
+      controls: ['count'],
+      scene: async (ctx) => {
+        await gate;
+        // A real asset of the built site: the home page's HTML, whose length sets the disc size.
+        const res = await fetch(new URL('../../index.html', location.href));
+        if (!res.ok) throw new Error(`asset: HTTP ${res.status}`);
+        const bytes = (await res.text()).length;
+        return figureScene<Params>(ctx, (kit) => {
+          const view = new View2D(0, 13, -1, 1);
+          const discs = new Discs(12, palette.blue, 6 + (bytes % 5));
+          view.scene.add(discs.mesh);
+          return {
+            views: [view],
+            layout: (w, h) => view.layout(0, 0, w, h),
+            draw(p) {
+              for (let i = 0; i < p.count; i++) discs.place(i, i + 1, 0, view.unitsPerPixel);
+              discs.count = p.count;
+              kit.labels.add(`${p.count} discs`, view.x + 8, view.y + 8, 'title');
+            },
+          };
+        });
+      },
+    },
+    broken: {
+      title: 'A figure whose asset is missing',
+      description: 'Nothing: its asset fails to load.',
+      controls: [],
+      scene: async () => {
+        await gate;
+        throw new Error('the mesh file is missing');
+      },
+    },
+  },
+});
+
+const main = document.querySelector<HTMLElement>('main')!;
+main.className = 'lesson';
+main.innerHTML = `<div class="notices" data-notices role="status" aria-live="polite"></div>
+<article><h1>Kit test: figures</h1><p>Two async figures.</p>
+${Object.keys(lesson.figures)
+  .map(
+    (id) => `<figure class="lesson-figure" id="figure-${id}" data-figure="${id}"><div class="figure-body"><div class="figure-stage" data-stage><p class="figure-placeholder">Figure</p></div><div class="figure-side" data-side></div></div></figure>`,
+  )
+  .join('\n')}
+</article>`;
+mountLessonPage(lesson);
