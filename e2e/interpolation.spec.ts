@@ -4,7 +4,7 @@
  * attractors, the arm shrinks only when its endpoint is interpolated, and
  * keyframes can be dragged on the canvas.
  */
-import { expect, openLesson, params, test } from './helpers';
+import { expect, openLesson, params, reveal, test } from './helpers';
 
 const LESSON = 'lessons/interpolation/';
 
@@ -29,9 +29,9 @@ test('coincident key times are a jump, not an error', async ({ page, guard }) =>
   await openLesson(page, `${LESSON}?keys=0,0,0;0.5,-0.5,0.5;0.5,0.5,-0.5;1,0,0&t=0.5`);
   expect(await page.locator('.notice').count()).toBe(0);
   // At the shared time the later key holds.
-  await expect(page.locator('#figure-keyframes .readout dd').first()).toHaveText('(0.50, -0.50)');
+  await expect(page.locator('#figure-keyframes .readout dd').first()).toHaveText('(0.50, −0.50)'); // readouts use the true minus sign (src/ui/format.ts)
   await page.evaluate(() => window.__lesson!.setParam('t', 0.499));
-  await expect(page.locator('#figure-keyframes .readout dd').first()).toHaveText('(-0.50, 0.50)');
+  await expect(page.locator('#figure-keyframes .readout dd').first()).toHaveText('(−0.50, 0.50)');
   guard.expectClean();
 });
 
@@ -55,6 +55,7 @@ test('interpolating the endpoint shrinks the arm; the angle does not', async ({ 
 
 test('a keyframe dragged on the canvas moves, and the URL keeps it', async ({ page }) => {
   await openLesson(page, LESSON);
+  await reveal(page, 'keyframes');
   const before = (await params(page)).keys as number[][];
   const canvas = page.locator('#figure-keyframes .figure-stage canvas');
   await canvas.scrollIntoViewIfNeeded();

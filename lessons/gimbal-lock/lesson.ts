@@ -4,15 +4,17 @@
  * src/core/euler.ts (and quaternion.ts, slerp.ts for the comparison).
  */
 import { degreesOfFreedom, EULER_SEQUENCES, eulerToQuat, lockedAxisPair, type EulerSequence } from '../../src/core/euler';
+import { DEG } from '../../src/core/angles';
 import { angleBetween, toAxisAngle } from '../../src/core/quaternion';
 import { css } from '../../src/render/theme';
+import { formatAngle, formatTuple } from '../../src/ui/format';
 import { defineLesson } from '../../src/ui/lesson';
+import { angleParam, timeParam } from '../../src/ui/param-builders';
 import type { ParamValues } from '../../src/ui/params';
 import {
   angleSlotOfRing,
   appliedAngles,
   axisLetterOfRing,
-  DEG,
   endAngles,
   eulerOrientationAt,
   sequenceOf,
@@ -30,26 +32,24 @@ for (const s of EULER_SEQUENCES) {
   sequenceOptions[s] = s === s.toLowerCase() ? `${s} · fixed axes (extrinsic)` : `${s} · moving axes (intrinsic)`;
 }
 
-const angle = (label: string, min: number, max: number, def: number) =>
-  ({ type: 'range', label, min, max, step: 1, default: def, unit: '°' }) as const;
-
 const params = {
   seq: { type: 'select', label: 'Rotation order', options: sequenceOptions, default: 'xyz' },
-  a1: angle('First angle', -180, 180, 30),
-  a2: angle('Middle angle (lock at ±90°)', -90, 90, 35),
-  a3: angle('Third angle', -180, 180, 25),
-  comp: angle('Compensation δ', -90, 90, 0),
-  t: { type: 'range', label: 'Time t', min: 0, max: 1, step: 0.001, default: 0.5, digits: 2 },
-  from1: angle('Start: first angle', -180, 180, 0),
-  from2: angle('Start: middle angle', -90, 90, 0),
-  from3: angle('Start: third angle', -180, 180, 0),
-  to1: angle('End: first angle', -180, 180, 120),
-  to2: angle('End: middle angle', -90, 90, 60),
-  to3: angle('End: third angle', -180, 180, 150),
+  a1: angleParam('First angle', 30),
+  a2: angleParam('Middle angle (lock at ±90°)', 35, { min: -90, max: 90 }),
+  a3: angleParam('Third angle', 25),
+  comp: angleParam('Compensation δ', 0, { min: -90, max: 90 }),
+  t: timeParam('Time t', 0.5),
+  from1: angleParam('Start: first angle', 0),
+  from2: angleParam('Start: middle angle', 0, { min: -90, max: 90 }),
+  from3: angleParam('Start: third angle', 0),
+  to1: angleParam('End: first angle', 120),
+  to2: angleParam('End: middle angle', 60, { min: -90, max: 90 }),
+  to3: angleParam('End: third angle', 150),
   fin: { type: 'checkbox', label: 'Also trace the fin (shows the twist)', default: false },
 } as const;
 
-type P = ParamValues<typeof params>;
+export type Params = ParamValues<typeof params>;
+type P = Params;
 
 // Scratch for the readouts and plots (they run on every change, also while the clock plays).
 const sA = new Float64Array(3);
@@ -58,8 +58,6 @@ const sQ = new Float64Array(4);
 const sR = new Float64Array(4);
 const sAxis = new Float64Array(3);
 
-const deg = (rad: number, digits = 0) => `${(rad / DEG).toFixed(digits)}°`;
-const num = (x: number) => (Math.abs(x) < 0.005 ? 0 : x).toFixed(2);
 
 function ringOrder(seq: EulerSequence): string {
   return ([0, 1, 2] as const).map((n) => `${axisLetterOfRing(seq, n)} (${angleSlotOfRing(seq, n) + 1}${['st', 'nd', 'rd'][angleSlotOfRing(seq, n)]})`).join(' · ');
@@ -114,7 +112,7 @@ export default defineLesson({
         // Report the turn as at most 180° (q and −q are the same rotation).
         const flip = theta > Math.PI;
         const turn = flip ? 2 * Math.PI - theta : theta;
-        const s = flip ? -1 : 1;
+        if (flip) for (let i = 0; i < 3; i++) sAxis[i] = -sAxis[i];
         return [
           { label: 'degrees of freedom', value: String(dof), emphasis: dof === 2 },
           { label: 'rings, outer → inner', value: ringOrder(seq) },
@@ -125,9 +123,9 @@ export default defineLesson({
           },
           {
             label: 'the same as one turn',
-            value: turn < 1e-9 ? 'none (identity)' : `${deg(turn, 1)} about (${num(s * sAxis[0])}, ${num(s * sAxis[1])}, ${num(s * sAxis[2])})`,
+            value: turn < 1e-9 ? 'none (identity)' : `${formatAngle(turn)} about ${formatTuple(sAxis)}`,
           },
-          { label: 'δ moved the object by', value: deg(moved, 1) },
+          { label: 'δ moved the object by', value: formatAngle(moved) },
         ];
       },
     },
@@ -179,10 +177,10 @@ export default defineLesson({
         slerpOrientationAt(sR, sA, sB, seq, p.t);
         const apart = angleBetween(sQ, sR);
         return [
-          { label: 'start → end (one turn)', value: deg(between, 1) },
-          { label: 'Euler path turns in all', value: deg(eulerTurn, 1), emphasis: eulerTurn > between + 0.5 * DEG },
-          { label: 'slerp turns in all', value: deg(totalTurn('slerp', sA, sB, seq, 240), 1) },
-          { label: 'the two objects now differ by', value: deg(apart, 1) },
+          { label: 'start → end (one turn)', value: formatAngle(between) },
+          { label: 'Euler path turns in all', value: formatAngle(eulerTurn), emphasis: eulerTurn > between + 0.5 * DEG },
+          { label: 'slerp turns in all', value: formatAngle(totalTurn('slerp', sA, sB, seq, 240)) },
+          { label: 'the two objects now differ by', value: formatAngle(apart) },
         ];
       },
     },

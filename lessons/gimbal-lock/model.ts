@@ -13,39 +13,29 @@ import {
   type EulerSequence,
 } from '../../src/core/euler';
 import { angleBetween, conjugate, multiply, toAxisAngle } from '../../src/core/quaternion';
+import { DEG } from '../../src/core/angles';
 import { slerp } from '../../src/core/slerp';
-
-export const DEG = Math.PI / 180;
+import type { Params } from './lesson';
 
 /** The rotation order from the select (the schema only allows the twelve; 'xyz' is a safe fallback). */
 export function sequenceOf(p: { seq: string }): EulerSequence {
   return isEulerSequence(p.seq) ? p.seq : 'xyz';
 }
 
-export interface GimbalParams {
-  seq: string;
-  a1: number;
-  a2: number;
-  a3: number;
-  comp: number;
-}
+export type GimbalParams = Pick<Params, 'seq' | 'a1' | 'a2' | 'a3' | 'comp'>;
+export type PathParams = Pick<Params, 'seq' | 'from1' | 'from2' | 'from3' | 'to1' | 'to2' | 'to3'>;
 
-export interface PathParams {
-  seq: string;
-  from1: number;
-  from2: number;
-  from3: number;
-  to1: number;
-  to2: number;
-  to3: number;
+/** Three slider angles (degrees) as radians in out. */
+function radians(out: Float64Array, first: number, middle: number, third: number): Float64Array {
+  out[0] = first * DEG;
+  out[1] = middle * DEG;
+  out[2] = third * DEG;
+  return out;
 }
 
 /** The three angles set on the sliders, in radians. */
 export function setAngles(out: Float64Array, p: GimbalParams): Float64Array {
-  out[0] = p.a1 * DEG;
-  out[1] = p.a2 * DEG;
-  out[2] = p.a3 * DEG;
-  return out;
+  return radians(out, p.a1, p.a2, p.a3);
 }
 
 /** The angles the rig actually turns to: the slider angles with the compensation δ applied (lockCompensation). */
@@ -55,18 +45,14 @@ export function appliedAngles(out: Float64Array, p: GimbalParams): Float64Array 
   return out;
 }
 
+/** The start triple of the paths figure, in radians. */
 export function startAngles(out: Float64Array, p: PathParams): Float64Array {
-  out[0] = p.from1 * DEG;
-  out[1] = p.from2 * DEG;
-  out[2] = p.from3 * DEG;
-  return out;
+  return radians(out, p.from1, p.from2, p.from3);
 }
 
+/** The end triple of the paths figure, in radians. */
 export function endAngles(out: Float64Array, p: PathParams): Float64Array {
-  out[0] = p.to1 * DEG;
-  out[1] = p.to2 * DEG;
-  out[2] = p.to3 * DEG;
-  return out;
+  return radians(out, p.to1, p.to2, p.to3);
 }
 
 /** Ring 0 is the outer ring (on the base), 1 the middle ring, 2 the inner ring (carrying the object). */

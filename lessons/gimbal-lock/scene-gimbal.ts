@@ -8,24 +8,15 @@
  * A faint copy of the object shows where it was before the compensation δ
  * was applied: away from lock the two differ, at lock they coincide.
  */
-import {
-  CylinderGeometry,
-  Group,
-  Mesh,
-  MeshBasicMaterial,
-  MeshLambertMaterial,
-  TorusGeometry,
-  Vector3,
-  type Material,
-  type WebGLRenderer,
-} from 'three';
+import { CylinderGeometry, Group, Mesh, MeshBasicMaterial, MeshLambertMaterial, TorusGeometry, Vector3 } from 'three';
+import { DEG } from '../../src/core/angles';
 import { degreesOfFreedom, eulerToQuat, gimbalAxes, parseSequence } from '../../src/core/euler';
 import { angleBetween } from '../../src/core/quaternion';
-import { disposeObject } from '../../src/render/dispose';
-import { axesArrows, enableOrbit, orientationMarker, View3D } from '../../src/render/gizmos3d';
-import { Labels } from '../../src/render/labels';
-import type { Scene, SceneContext } from '../../src/render/stage';
+import { figureScene } from '../../src/render/figure';
+import { axesArrows, orient, orientationMarker, translucent, View3D } from '../../src/render/gizmos3d';
+import type { SceneContext } from '../../src/render/stage';
 import { palette } from '../../src/render/theme';
+import { formatDegrees } from '../../src/ui/format';
 import { angleSlotOfRing, appliedAngles, axisLetterOfRing, ringFrames, sequenceOf, setAngles, type GimbalParams, type Ring } from './model';
 
 /** Ring colours, outer → inner (Okabe–Ito: distinct for the common colour-vision deficiencies). */
@@ -60,183 +51,147 @@ interface RingParts {
   pins: Mesh[];
 }
 
-export function createGimbalScene(ctx: SceneContext<GimbalParams>): Scene<GimbalParams> {
-  const view = new View3D(0.75, 0.42, 6.4);
-  const corner = new View3D(0.75, 0.42, 4.2);
-  const labels = new Labels(ctx.stage.host);
+export function createGimbalScene(ctx: SceneContext<GimbalParams>) {
+  return figureScene(ctx, (kit) => {
+    const { labels } = kit;
+    const view = new View3D(0.75, 0.42, 6.4);
+    const corner = new View3D(0.75, 0.42, 4.2);
 
-  const rings: RingParts[] = [];
-  for (let n = 0; n < 3; n++) {
-    const color = RING_COLORS[n];
-    const frame = new Group();
-    const torus = new Mesh(new TorusGeometry(RADII[n], TUBE, 8, 56), new MeshLambertMaterial({ color }));
-    const axis = new Mesh(new CylinderGeometry(1, 1, 1, 10), new MeshLambertMaterial({ color }));
-    const pinMaterial = new MeshLambertMaterial({ color });
-    const pins = [0, 1].map(() => new Mesh(new CylinderGeometry(0.035, 0.035, 1, 10), pinMaterial));
-    frame.add(torus, axis, ...pins);
-    view.scene.add(frame);
-    rings.push({ frame, torus, axis, pins });
-  }
-  // The base: two fixed grey posts holding the outer ring's pins.
-  const base = new Group();
-  const posts = [0, 1].map(() => new Mesh(new CylinderGeometry(0.07, 0.07, 1, 12), new MeshLambertMaterial({ color: palette.axis })));
-  base.add(...posts);
-  view.scene.add(base);
-
-  const object = orientationMarker(OBJECT_SCALE);
-  const ghost = orientationMarker(OBJECT_SCALE);
-  ghost.traverse((o) => {
-    const m = (o as Mesh).material as Material | undefined;
-    if (m) {
-      m.transparent = true;
-      m.opacity = 0.3;
-      m.depthWrite = false;
-    }
-  });
-  ghost.renderOrder = 1;
-  // A highlighter stroke along the shared axis at lock.
-  const glow = new Mesh(
-    new CylinderGeometry(1, 1, 1, 16, 1, true),
-    new MeshBasicMaterial({ color: palette.yellow, transparent: true, opacity: 0.6, depthWrite: false }),
-  );
-  glow.renderOrder = 2;
-  view.scene.add(object, ghost, glow);
-  corner.scene.add(axesArrows(1));
-
-  enableOrbit(ctx.stage, [view, corner], () => ctx.stage.invalidate());
-
-  const angles = new Float64Array(3);
-  const original = new Float64Array(3);
-  const qOuter = new Float64Array(4);
-  const qMiddle = new Float64Array(4);
-  const qInner = new Float64Array(4);
-  const qOriginal = new Float64Array(4);
-  const frames = [qOuter, qMiddle, qInner];
-  const worldAxes = new Float64Array(9);
-  const v = new Vector3();
-  const px = [0, 0];
-  const ringText = ['', '', ''];
-  const shortText = ['', '', ''];
-  let locked = false;
-  let moved = false;
-  let deltaOn = false;
-  let lockText = '';
-  let info = parseSequence('xyz');
-  let w = 0;
-
-  /** Places a cylinder of unit height along local unit axis `dir`, centred at `c`·dir, of radius r and length len. */
-  const placeAlong = (mesh: Mesh, dir: Vector3, c: number, r: number, len: number) => {
-    mesh.quaternion.setFromUnitVectors(Y, dir);
-    mesh.position.copy(dir).multiplyScalar(c);
-    mesh.scale.set(r, len, r);
-  };
-
-  const update = (p: Readonly<GimbalParams>) => {
-    const seq = sequenceOf(p);
-    info = parseSequence(seq);
-    appliedAngles(angles, p);
-    setAngles(original, p);
-    ringFrames(qOuter, qMiddle, qInner, angles, seq);
-    locked = degreesOfFreedom(angles, seq) === 2;
-    gimbalAxes(worldAxes, angles, seq);
-
-    for (let n = 0 as Ring; n < 3; n = (n + 1) as Ring) {
-      const r = rings[n];
-      const own = BASIS[info.intrinsicAxes[n]];
-      // Ring planes: the outer ring holds the middle ring's pins, the middle
-      // ring the inner ring's, so ring n lies in the plane of its own axis and
-      // the next one's (the inner ring: its axis and the outer one's).
-      // At zero angles the three rings are mutually perpendicular.
-      const normal = BASIS[info.intrinsicAxes[(n + 2) % 3]];
-      r.torus.quaternion.setFromUnitVectors(Z, normal);
-      const q = frames[n];
-      r.frame.quaternion.set(q[0], q[1], q[2], q[3]);
-      const reach = n === 0 ? RADII[0] + BASE_REACH : RADII[n - 1];
-      if (locked && n === 0) placeAlong(r.axis, own, 0, AXIS_OUTER_LOCKED, 2 * LOCKED_REACH);
-      else if (locked && n === 2) placeAlong(r.axis, own, 0, AXIS_INNER_LOCKED, 2 * (RADII[1] + 0.05));
-      else placeAlong(r.axis, own, 0, AXIS_THIN, 2 * reach);
-      // Pins span from this ring to its parent ring (the outer ring's reach the base posts).
-      const pinIn = RADII[n] - TUBE;
-      const pinOut = n === 0 ? RADII[0] + BASE_REACH * 0.6 : RADII[n - 1] + TUBE;
-      placeAlong(r.pins[0], own, (pinIn + pinOut) / 2, 1, pinOut - pinIn);
-      v.copy(own).negate();
-      placeAlong(r.pins[1], v, (pinIn + pinOut) / 2, 1, pinOut - pinIn);
-      const slot = angleSlotOfRing(seq, n);
-      const value = `${Math.round((angles[slot] * 180) / Math.PI)}°`;
-      ringText[n] = `${RING_NAME[n]}: ${axisLetterOfRing(seq, n)} · ${ORDINAL[slot]} angle ${value}`;
-      shortText[n] = `${axisLetterOfRing(seq, n)} · ${ORDINAL[slot]} ${value}`;
-    }
-    // Base posts along the outer axis (a world axis: it never moves).
-    const outerAxis = BASIS[info.intrinsicAxes[0]];
-    // The highlighter lies along the shared line of the outer and inner axes (gimbalAxes, world space).
-    glow.visible = locked;
-    placeAlong(glow, v.set(worldAxes[0], worldAxes[1], worldAxes[2]), 0, 0.1, 2 * LOCKED_REACH);
-    placeAlong(posts[0], outerAxis, RADII[0] + BASE_REACH * 0.8, 1, BASE_REACH);
-    v.copy(outerAxis).negate();
-    placeAlong(posts[1], v, RADII[0] + BASE_REACH * 0.8, 1, BASE_REACH);
-
-    object.quaternion.set(qInner[0], qInner[1], qInner[2], qInner[3]);
-    // Where the object would be without δ: the faint copy.
-    eulerToQuat(qOriginal, original, seq);
-    ghost.quaternion.set(qOriginal[0], qOriginal[1], qOriginal[2], qOriginal[3]);
-    deltaOn = p.comp !== 0;
-    moved = angleBetween(qInner, qOriginal) > SAME_ORIENTATION;
-    ghost.visible = deltaOn && moved;
-    const iOut = RING_NAME[0], iIn = RING_NAME[2];
-    lockText = `highlighted: the ${iOut} ${axisLetterOfRing(seq, 0)} and ${iIn} ${axisLetterOfRing(seq, 2)} axes coincide`;
-  };
-
-  const drawLabels = () => {
-    labels.begin();
+    const rings: RingParts[] = [];
     for (let n = 0; n < 3; n++) {
-      // A point on the ring halfway between its pins and the next ring's pins.
-      const q = rings[n].frame.quaternion;
-      const a = BASIS[info.intrinsicAxes[n]];
-      const b = BASIS[info.intrinsicAxes[(n + 1) % 3]];
-      // The middle ring's label goes on the opposite side, so that it stays clear of the outer ring's when the two
-      // rings lie in one plane (at lock).
-      v.copy(a).add(b).normalize().multiplyScalar((n === 1 ? -1 : 1) * (RADII[n] + TUBE)).applyQuaternion(q);
-      view.toPixel(px, v);
-      const text = w < 520 ? shortText[n] : ringText[n];
-      labels.add(text, Math.min(px[0] + 6, w - labelWidth(text)), px[1] - 6);
+      const color = RING_COLORS[n];
+      const frame = new Group();
+      const torus = new Mesh(new TorusGeometry(RADII[n], TUBE, 8, 56), new MeshLambertMaterial({ color }));
+      const axis = new Mesh(new CylinderGeometry(1, 1, 1, 10), new MeshLambertMaterial({ color }));
+      const pinMaterial = new MeshLambertMaterial({ color });
+      const pins = [0, 1].map(() => new Mesh(new CylinderGeometry(0.035, 0.035, 1, 10), pinMaterial));
+      frame.add(torus, axis, ...pins);
+      view.scene.add(frame);
+      rings.push({ frame, torus, axis, pins });
     }
-    labels.add(locked ? 'gimbal lock: 2 degrees of freedom' : '3 degrees of freedom', view.x + 8, view.y + 8, 'title');
-    let line = view.y + 26;
-    if (locked) {
-      labels.add(w < 520 ? 'the thick axes coincide' : lockText, view.x + 8, line);
-      line += 18;
-    }
-    if (deltaOn) {
-      const still = w < 520 ? 'δ: the object did not move' : 'δ turned the rings; the object did not move';
-      labels.add(moved ? 'faint: the object before δ' : still, view.x + 8, line, 'muted');
-    }
-    // Axis names in the corner view.
-    for (let i = 0; i < 3; i++) {
-      v.copy(BASIS[i]).multiplyScalar(1.25);
-      corner.toPixel(px, v);
-      labels.add('xyz'[i], px[0] - 4, px[1] - 7, 'muted');
-    }
-    labels.end();
-  };
+    // The base: two fixed grey posts holding the outer ring's pins.
+    const base = new Group();
+    const posts = [0, 1].map(() => new Mesh(new CylinderGeometry(0.07, 0.07, 1, 12), new MeshLambertMaterial({ color: palette.axis })));
+    base.add(...posts);
+    view.scene.add(base);
 
-  return {
-    update(p) {
-      update(p);
-      if (w > 0) drawLabels();
-    },
-    render(renderer: WebGLRenderer, width: number, height: number) {
-      w = width;
-      view.layout(0, 0, width, height);
-      const s = Math.round(Math.min(width, height) * 0.26);
-      corner.layout(0, height - s, s, s);
-      view.render(renderer, height);
-      corner.render(renderer, height);
-      drawLabels();
-    },
-    dispose() {
-      disposeObject(view.scene);
-      disposeObject(corner.scene);
-      labels.dispose();
-    },
-  };
+    const object = orientationMarker(OBJECT_SCALE);
+    // Where the object would be without δ, in its own colours.
+    const before = translucent(orientationMarker(OBJECT_SCALE), 0.3);
+    // A highlighter stroke along the shared axis at lock.
+    const glow = new Mesh(
+      new CylinderGeometry(1, 1, 1, 16, 1, true),
+      new MeshBasicMaterial({ color: palette.yellow, transparent: true, opacity: 0.6, depthWrite: false }),
+    );
+    glow.renderOrder = 2;
+    view.scene.add(object, before, glow);
+    corner.scene.add(axesArrows(1));
+    kit.orbit([view, corner]);
+
+    const angles = new Float64Array(3);
+    const original = new Float64Array(3);
+    const qOuter = new Float64Array(4);
+    const qMiddle = new Float64Array(4);
+    const qInner = new Float64Array(4);
+    const qOriginal = new Float64Array(4);
+    const frames = [qOuter, qMiddle, qInner];
+    const worldAxes = new Float64Array(9);
+    const v = new Vector3();
+    const px = [0, 0];
+    const ringText = ['', '', ''];
+    const shortText = ['', '', ''];
+    let w = 0;
+
+    /** Places a cylinder of unit height along local unit axis `dir`, centred at `c`·dir, of radius r and length len. */
+    const placeAlong = (mesh: Mesh, dir: Vector3, c: number, r: number, len: number) => {
+      mesh.quaternion.setFromUnitVectors(Y, dir);
+      mesh.position.copy(dir).multiplyScalar(c);
+      mesh.scale.set(r, len, r);
+    };
+
+    return {
+      views: [view, corner],
+      layout(width, height) {
+        w = width;
+        view.layout(0, 0, width, height);
+        const s = Math.round(Math.min(width, height) * 0.26);
+        corner.layout(0, height - s, s, s);
+      },
+      draw(p) {
+        const seq = sequenceOf(p);
+        const info = parseSequence(seq);
+        appliedAngles(angles, p);
+        setAngles(original, p);
+        ringFrames(qOuter, qMiddle, qInner, angles, seq);
+        const locked = degreesOfFreedom(angles, seq) === 2;
+        gimbalAxes(worldAxes, angles, seq);
+
+        for (let n = 0 as Ring; n < 3; n = (n + 1) as Ring) {
+          const r = rings[n];
+          const own = BASIS[info.intrinsicAxes[n]];
+          // Ring planes: the outer ring holds the middle ring's pins, the middle
+          // ring the inner ring's, so ring n lies in the plane of its own axis and
+          // the next one's (the inner ring: its axis and the outer one's).
+          // At zero angles the three rings are mutually perpendicular.
+          const normal = BASIS[info.intrinsicAxes[(n + 2) % 3]];
+          r.torus.quaternion.setFromUnitVectors(Z, normal);
+          orient(r.frame, frames[n]);
+          const reach = n === 0 ? RADII[0] + BASE_REACH : RADII[n - 1];
+          if (locked && n === 0) placeAlong(r.axis, own, 0, AXIS_OUTER_LOCKED, 2 * LOCKED_REACH);
+          else if (locked && n === 2) placeAlong(r.axis, own, 0, AXIS_INNER_LOCKED, 2 * (RADII[1] + 0.05));
+          else placeAlong(r.axis, own, 0, AXIS_THIN, 2 * reach);
+          // Pins span from this ring to its parent ring (the outer ring's reach the base posts).
+          const pinIn = RADII[n] - TUBE;
+          const pinOut = n === 0 ? RADII[0] + BASE_REACH * 0.6 : RADII[n - 1] + TUBE;
+          placeAlong(r.pins[0], own, (pinIn + pinOut) / 2, 1, pinOut - pinIn);
+          v.copy(own).negate();
+          placeAlong(r.pins[1], v, (pinIn + pinOut) / 2, 1, pinOut - pinIn);
+          const slot = angleSlotOfRing(seq, n);
+          const value = formatDegrees(Math.round(angles[slot] / DEG));
+          ringText[n] = `${RING_NAME[n]}: ${axisLetterOfRing(seq, n)} · ${ORDINAL[slot]} angle ${value}`;
+          shortText[n] = `${axisLetterOfRing(seq, n)} · ${ORDINAL[slot]} ${value}`;
+        }
+        // Base posts along the outer axis (a world axis: it never moves).
+        const outerAxis = BASIS[info.intrinsicAxes[0]];
+        // The highlighter lies along the shared line of the outer and inner axes (gimbalAxes, world space).
+        glow.visible = locked;
+        placeAlong(glow, v.set(worldAxes[0], worldAxes[1], worldAxes[2]), 0, 0.1, 2 * LOCKED_REACH);
+        placeAlong(posts[0], outerAxis, RADII[0] + BASE_REACH * 0.8, 1, BASE_REACH);
+        v.copy(outerAxis).negate();
+        placeAlong(posts[1], v, RADII[0] + BASE_REACH * 0.8, 1, BASE_REACH);
+
+        orient(object, qInner);
+        eulerToQuat(qOriginal, original, seq);
+        orient(before, qOriginal);
+        const deltaOn = p.comp !== 0;
+        const moved = angleBetween(qInner, qOriginal) > SAME_ORIENTATION;
+        before.visible = deltaOn && moved;
+
+        for (let n = 0; n < 3; n++) {
+          // A point on the ring halfway between its pins and the next ring's pins.
+          const a = BASIS[info.intrinsicAxes[n]];
+          const b = BASIS[info.intrinsicAxes[(n + 1) % 3]];
+          // The middle ring's label goes on the opposite side, so that it stays clear of the outer ring's when the two
+          // rings lie in one plane (at lock).
+          v.copy(a).add(b).normalize().multiplyScalar((n === 1 ? -1 : 1) * (RADII[n] + TUBE)).applyQuaternion(rings[n].frame.quaternion);
+          view.toPixel(px, v);
+          const text = w < 520 ? shortText[n] : ringText[n];
+          labels.add(text, Math.min(px[0] + 6, w - labelWidth(text)), px[1] - 6);
+        }
+        labels.add(locked ? 'gimbal lock: 2 degrees of freedom' : '3 degrees of freedom', view.x + 8, view.y + 8, 'title');
+        let line = view.y + 26;
+        if (locked) {
+          const lockText = `highlighted: the ${RING_NAME[0]} ${axisLetterOfRing(seq, 0)} and ${RING_NAME[2]} ${axisLetterOfRing(seq, 2)} axes coincide`;
+          labels.add(w < 520 ? 'the thick axes coincide' : lockText, view.x + 8, line);
+          line += 18;
+        }
+        if (deltaOn) {
+          const still = w < 520 ? 'δ: the object did not move' : 'δ turned the rings; the object did not move';
+          labels.add(moved ? 'faint: the object before δ' : still, view.x + 8, line, 'muted');
+        }
+        // Axis names in the corner view.
+        for (let i = 0; i < 3; i++) labels.at(corner, 'xyz'[i], i === 0 ? 1.25 : 0, i === 1 ? 1.25 : 0, i === 2 ? 1.25 : 0, -4, -7, 'muted');
+      },
+    };
+  });
 }

@@ -9,8 +9,11 @@ import {
   bezier,
   sampleLinear,
 } from '../../src/core/interpolation';
+import { DEG } from '../../src/core/angles';
 import { css, palette } from '../../src/render/theme';
+import { formatNumber as fmt, formatTuple } from '../../src/ui/format';
 import { defineLesson } from '../../src/ui/lesson';
+import { angleParam, timeParam } from '../../src/ui/param-builders';
 import type { ParamValues } from '../../src/ui/params';
 import { activeControlRows, ArcLength, controlPoints, keyArrays, MAX_DEGREE } from './model';
 import { createArmScene } from './scene-arm';
@@ -19,7 +22,7 @@ import { createBezierScene } from './scene-bezier';
 import { createKeyframeScene } from './scene-keyframes';
 
 const params = {
-  t: { type: 'range', label: 'Time t', min: 0, max: 1, step: 0.001, default: 0.35, digits: 2 },
+  t: timeParam('Time t', 0.35),
   keys: {
     type: 'points',
     label: 'Keyframes (time, x, y)',
@@ -68,11 +71,12 @@ const params = {
     options: { endpoint: 'endpoint position', angle: 'rotation angle' },
     default: 'endpoint',
   },
-  armFrom: { type: 'range', label: 'Start angle', min: -180, max: 180, step: 1, default: 20, unit: '°' },
-  armTo: { type: 'range', label: 'End angle', min: -180, max: 180, step: 1, default: 160, unit: '°' },
+  armFrom: angleParam('Start angle', 20),
+  armTo: angleParam('End angle', 160),
 } as const;
 
-type P = ParamValues<typeof params>;
+export type Params = ParamValues<typeof params>;
+type P = Params;
 
 const PLOT_SAMPLES = 201;
 const uAxis = Float64Array.from({ length: PLOT_SAMPLES }, (_, i) => i / (PLOT_SAMPLES - 1));
@@ -119,8 +123,6 @@ function curvePath(p: P, constantSpeed: boolean) {
   });
   return { x, y };
 }
-
-const fmt = (x: number) => x.toFixed(2);
 
 export default defineLesson({
   id: 'interpolation',
@@ -170,7 +172,7 @@ export default defineLesson({
         keyArrays(p, times, values);
         const out = sampleLinear(new Float64Array(2), times, values, 2, p.t);
         return [
-          { label: 'position at t', value: `(${fmt(out[0])}, ${fmt(out[1])})` },
+          { label: 'position at t', value: formatTuple(out) },
           { label: 'keys', value: String(p.keys.length) },
         ];
       },
@@ -188,7 +190,7 @@ export default defineLesson({
         return [
           { label: 'degree', value: String(p.degree) },
           { label: 'attractors', value: String(p.degree - 1) },
-          { label: `B(${p.t.toFixed(2)})`, value: `(${fmt(b[0])}, ${fmt(b[1])})` },
+          { label: `B(${fmt(p.t)})`, value: formatTuple(b) },
         ];
       },
     },
@@ -225,7 +227,7 @@ export default defineLesson({
         const table = arc.update(pts, p.samples);
         return [
           { label: 'curve length (table)', value: fmt(table.s[table.s.length - 1]) },
-          { label: 'parameter at this time', value: arc.parameterAt(p.t, p.constantSpeed).toFixed(3) },
+          { label: 'parameter at this time', value: fmt(arc.parameterAt(p.t, p.constantSpeed), 3) },
         ];
       },
     },
@@ -246,7 +248,7 @@ export default defineLesson({
             { label: 'angle interpolated', color: css(palette.blue), dash: true },
           ],
           data: (p) => {
-            const a0 = (p.armFrom * Math.PI) / 180, a1 = (p.armTo * Math.PI) / 180;
+            const a0 = p.armFrom * DEG, a1 = p.armTo * DEG;
             const e = new Float64Array(PLOT_SAMPLES), g = new Float64Array(PLOT_SAMPLES);
             const out = new Float64Array(2);
             uAxis.forEach((u, i) => {
@@ -260,7 +262,7 @@ export default defineLesson({
         },
       ],
       readouts: (p) => {
-        const a0 = (p.armFrom * Math.PI) / 180, a1 = (p.armTo * Math.PI) / 180;
+        const a0 = p.armFrom * DEG, a1 = p.armTo * DEG;
         const out = new Float64Array(2);
         const len = armLength(p.armMode === 'endpoint' ? armEndpointLerp(out, a0, a1, 1, p.t) : armAngleLerp(out, a0, a1, 1, p.t));
         return [{ label: 'arm length now', value: fmt(len), emphasis: len < 0.98 }];

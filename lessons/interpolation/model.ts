@@ -4,21 +4,18 @@
  */
 import {
   arcLengthTableInto,
+  bezier,
   createArcLengthTable,
   curveLength,
   tAtArcLength,
   type ArcLengthTable,
 } from '../../src/core/interpolation';
+import type { Params } from './lesson';
 
 export const MAX_DEGREE = 6;
 
-export interface KeyParams {
-  keys: number[][];
-}
-export interface CurveParams {
-  degree: number;
-  ctrl: number[][];
-}
+export type KeyParams = Pick<Params, 'keys'>;
+export type CurveParams = Pick<Params, 'degree' | 'ctrl'>;
 
 /** Key times and 2D values as flat arrays (stride 2), written into the given buffers. */
 export function keyArrays(p: KeyParams, times: Float64Array, values: Float64Array): number {
@@ -67,4 +64,19 @@ export class ArcLength {
   parameterAt(u: number, constantSpeed: boolean): number {
     return constantSpeed ? tAtArcLength(this.table, u * curveLength(this.table)) : u;
   }
+}
+
+const sample = new Float64Array(2);
+
+/**
+ * The 2D Bézier curve of `points` at `count` ≥ 2 equal steps of t from 0 to 1,
+ * as x, y pairs written into out (length ≥ 2·count).
+ */
+export function sampleCurve(out: Float64Array, points: ArrayLike<number>, count: number): Float64Array {
+  for (let k = 0; k < count; k++) {
+    bezier(sample, points, 2, k / (count - 1));
+    out[2 * k] = sample[0];
+    out[2 * k + 1] = sample[1];
+  }
+  return out;
 }

@@ -3,7 +3,6 @@
  * level of points interpolates the level above, down to B(t). Drag the
  * control points; an arrow shows the velocity B'(t).
  */
-import type { WebGLRenderer } from 'three';
 import {
   bezier,
   bezierDerivative,
@@ -11,154 +10,108 @@ import {
   deCasteljauLevelsInto,
   deCasteljauLevelsLength,
 } from '../../src/core/interpolation';
-import { disposeObject } from '../../src/render/dispose';
-import { Discs, enableDrag, Stroke, View2D } from '../../src/render/gizmos2d';
-import { Labels } from '../../src/render/labels';
-import type { Scene, SceneContext } from '../../src/render/stage';
+import { figureScene, fillCanvas } from '../../src/render/figure';
+import { Discs, enableDrag, nearestHandle, Stroke, View2D } from '../../src/render/gizmos2d';
+import type { SceneContext } from '../../src/render/stage';
 import { palette } from '../../src/render/theme';
-import { controlPoints, MAX_DEGREE } from './model';
+import { formatNumber } from '../../src/ui/format';
+import type { Params } from './lesson';
+import { controlPoints, MAX_DEGREE, sampleCurve } from './model';
 
-interface P {
-  t: number;
-  degree: number;
-  ctrl: number[][];
-  construction: boolean;
-}
+type P = Pick<Params, 't' | 'degree' | 'ctrl' | 'construction'>;
 
 const CURVE_SAMPLES = 160;
 const LEVEL_COLORS = [palette.muted, palette.green, palette.purple, palette.sky, palette.orange, palette.green];
 const VELOCITY_SCALE = 0.25;
 
-export function createBezierScene(ctx: SceneContext<P>): Scene<P> {
-  const view = new View2D(-1.1, 1.1, -1.1, 1.1, palette.background);
-  const labels = new Labels(ctx.stage.host);
-  const polygon = new Stroke(MAX_DEGREE + 1, palette.muted, 1.5, -0.2);
-  const curve = new Stroke(CURVE_SAMPLES, palette.blue, 3.5, 0);
-  const levels = Array.from({ length: MAX_DEGREE - 1 }, (_, i) => new Stroke(MAX_DEGREE, LEVEL_COLORS[i + 1], 2, 0.05));
-  const levelDots = new Discs(64, palette.green, 4.5, 0.15);
-  const ctrlDots = new Discs(MAX_DEGREE + 1, palette.orange, 8, 0.2);
-  const point = new Discs(1, palette.vermillion, 9, 0.4);
-  const arrow = new Stroke(2, palette.vermillion, 2.5, 0.3);
-  const head = new Stroke(3, palette.vermillion, 2.5, 0.3);
-  view.scene.add(polygon.mesh, curve.mesh, levelDots.mesh, ctrlDots.mesh, point.mesh, arrow.mesh, head.mesh);
-  for (const l of levels) view.scene.add(l.mesh);
+export function createBezierScene(ctx: SceneContext<P>) {
+  return figureScene(ctx, ({ stage, labels, setParams }) => {
+    const view = new View2D(-1.1, 1.1, -1.1, 1.1, palette.background);
+    const polygon = new Stroke(MAX_DEGREE + 1, palette.muted, 1.5, -0.2);
+    const curve = new Stroke(CURVE_SAMPLES, palette.blue, 3.5, 0);
+    const levels = Array.from({ length: MAX_DEGREE - 1 }, (_, i) => new Stroke(MAX_DEGREE, LEVEL_COLORS[i + 1], 2, 0.05));
+    const levelDots = new Discs(64, palette.green, 4.5, 0.15);
+    const ctrlDots = new Discs(MAX_DEGREE + 1, palette.orange, 8, 0.2);
+    const point = new Discs(1, palette.vermillion, 9, 0.4);
+    const arrow = new Stroke(2, palette.vermillion, 2.5, 0.3);
+    const head = new Stroke(3, palette.vermillion, 2.5, 0.3);
+    view.scene.add(polygon.mesh, curve.mesh, levelDots.mesh, ctrlDots.mesh, point.mesh, arrow.mesh, head.mesh);
+    for (const l of levels) view.scene.add(l.mesh);
 
-  const pts = new Float64Array(2 * (MAX_DEGREE + 1));
-  const levelBuf = new Float64Array(deCasteljauLevelsLength(MAX_DEGREE, 2));
-  const curveXY = new Float64Array(2 * CURVE_SAMPLES);
-  const b = new Float64Array(2);
-  const v = new Float64Array(2);
-  const a = new Float64Array(6);
-  const world = [0, 0];
-  let used: Float64Array = pts;
-  let params = ctx.params;
+    const pts = new Float64Array(2 * (MAX_DEGREE + 1));
+    const levelBuf = new Float64Array(deCasteljauLevelsLength(MAX_DEGREE, 2));
+    const curveXY = new Float64Array(2 * CURVE_SAMPLES);
+    const b = new Float64Array(2);
+    const v = new Float64Array(2);
+    const a = new Float64Array(6);
+    const world = [0, 0];
+    let used: Float64Array = pts;
+    let ctrl: readonly number[][] = ctx.params.ctrl;
 
-  const toPixel = (x: number, y: number, out: number[]) => {
-    out[0] = view.x + (x - view.camera.left) / view.unitsPerPixel;
-    out[1] = view.y + (view.camera.top - y) / view.unitsPerPixel;
-    return out;
-  };
-  const px = [0, 0];
+    enableDrag(stage, {
+      pick(x, y) {
+        const n = used.length / 2 - 1;
+        const i = nearestHandle(x, y, n + 1, (out, i) => view.toPixel(out, used[2 * i], used[2 * i + 1]));
+        // The end is always the last row of the list, whatever the degree.
+        return i === null ? null : i === n ? ctrl.length - 1 : i;
+      },
+      move(i, x, y) {
+        view.toWorld(world, x, y);
+        const next = ctrl.map((c) => [...c]);
+        next[i] = [world[0], world[1]];
+        setParams({ ctrl: next });
+      },
+    });
 
-  const draw = () => {
-    const upp = view.unitsPerPixel;
-    used = controlPoints(params, pts);
-    const n = used.length / 2 - 1;
-    polygon.set(used, n + 1, upp);
-    for (let i = 0; i <= n; i++) {
-      const inner = i > 0 && i < n;
-      ctrlDots.place(i, used[2 * i], used[2 * i + 1], upp, inner ? palette.purple : palette.orange, inner ? 7 : 8);
-    }
-    ctrlDots.count = n + 1;
-    for (let k = 0; k < CURVE_SAMPLES; k++) {
-      bezier(b, used, 2, k / (CURVE_SAMPLES - 1));
-      curveXY[2 * k] = b[0];
-      curveXY[2 * k + 1] = b[1];
-    }
-    curve.set(curveXY, CURVE_SAMPLES, upp);
-    // The construction: level l has n + 1 − l points, each a lerp of two above.
-    deCasteljauLevelsInto(levelBuf, used, 2, params.t);
-    let dots = 0;
-    for (let l = 1; l < MAX_DEGREE; l++) {
-      const stroke = levels[l - 1];
-      if (!params.construction || l >= n) {
-        stroke.set(levelBuf, 0, upp);
-        continue;
-      }
-      const off = deCasteljauLevelOffset(n, l, 2);
-      stroke.set(levelBuf.subarray(off), n + 1 - l, upp);
-      for (let i = 0; i < n + 1 - l; i++) levelDots.place(dots++, levelBuf[off + 2 * i], levelBuf[off + 2 * i + 1], upp, LEVEL_COLORS[l]);
-    }
-    levelDots.count = dots;
-    bezier(b, used, 2, params.t);
-    point.place(0, b[0], b[1], upp);
-    point.count = 1;
-    // Velocity arrow, scaled down so it fits: B'(t) is in units per unit t.
-    bezierDerivative(v, used, 2, params.t);
-    const ex = b[0] + VELOCITY_SCALE * v[0], ey = b[1] + VELOCITY_SCALE * v[1];
-    a[0] = b[0]; a[1] = b[1]; a[2] = ex; a[3] = ey;
-    arrow.set(a, 2, upp);
-    const len = Math.hypot(v[0], v[1]);
-    if (len > 1e-9) {
-      const ux = v[0] / len, uy = v[1] / len, s = 12 * upp;
-      a[0] = ex - s * (ux - 0.5 * uy); a[1] = ey - s * (uy + 0.5 * ux);
-      a[2] = ex; a[3] = ey;
-      a[4] = ex - s * (ux + 0.5 * uy); a[5] = ey - s * (uy - 0.5 * ux);
-      head.set(a, 3, upp);
-    } else head.set(a, 0, upp);
+    return {
+      views: [view],
+      layout: fillCanvas(view),
+      draw(p) {
+        const upp = view.unitsPerPixel;
+        ctrl = p.ctrl;
+        used = controlPoints(p, pts);
+        const n = used.length / 2 - 1;
+        polygon.set(used, n + 1, upp);
+        for (let i = 0; i <= n; i++) {
+          const inner = i > 0 && i < n;
+          ctrlDots.place(i, used[2 * i], used[2 * i + 1], upp, inner ? palette.purple : palette.orange, inner ? 7 : 8);
+        }
+        ctrlDots.count = n + 1;
+        curve.set(sampleCurve(curveXY, used, CURVE_SAMPLES), CURVE_SAMPLES, upp);
+        // The construction: level l has n + 1 − l points, each a lerp of two above.
+        deCasteljauLevelsInto(levelBuf, used, 2, p.t);
+        let dots = 0;
+        for (let l = 1; l < MAX_DEGREE; l++) {
+          const stroke = levels[l - 1];
+          if (!p.construction || l >= n) {
+            stroke.set(levelBuf, 0, upp);
+            continue;
+          }
+          const off = deCasteljauLevelOffset(n, l, 2);
+          stroke.set(levelBuf.subarray(off), n + 1 - l, upp);
+          for (let i = 0; i < n + 1 - l; i++) levelDots.place(dots++, levelBuf[off + 2 * i], levelBuf[off + 2 * i + 1], upp, LEVEL_COLORS[l]);
+        }
+        levelDots.count = dots;
+        bezier(b, used, 2, p.t);
+        point.place(0, b[0], b[1], upp);
+        point.count = 1;
+        // Velocity arrow, scaled down so it fits: B'(t) is in units per unit t.
+        bezierDerivative(v, used, 2, p.t);
+        const ex = b[0] + VELOCITY_SCALE * v[0], ey = b[1] + VELOCITY_SCALE * v[1];
+        arrow.segment(b[0], b[1], ex, ey, upp);
+        const len = Math.hypot(v[0], v[1]);
+        if (len > 1e-9) {
+          const ux = v[0] / len, uy = v[1] / len, s = 12 * upp;
+          a[0] = ex - s * (ux - 0.5 * uy); a[1] = ey - s * (uy + 0.5 * ux);
+          a[2] = ex; a[3] = ey;
+          a[4] = ex - s * (ux + 0.5 * uy); a[5] = ey - s * (uy - 0.5 * ux);
+          head.set(a, 3, upp);
+        } else head.set(a, 0, upp);
 
-    labels.begin();
-    for (let i = 0; i <= n; i++) {
-      toPixel(used[2 * i], used[2 * i + 1], px);
-      labels.add(i === 0 ? 'P0 start' : i === n ? `P${n} end` : `P${i}`, px[0] + 10, px[1] - 20);
-    }
-    toPixel(b[0], b[1], px);
-    labels.add(`B(${params.t.toFixed(2)})`, px[0] + 12, px[1] + 6, 'title');
-    if (len > 1e-9) {
-      toPixel(ex, ey, px);
-      labels.add("velocity B′(t) × ¼", px[0] + 8, px[1] - 8, 'muted');
-    }
-    labels.end();
-  };
-
-  enableDrag(ctx.stage, {
-    pick(x, y) {
-      const n = used.length / 2 - 1;
-      let best: number | null = null;
-      let bestD = 14;
-      for (let i = 0; i <= n; i++) {
-        toPixel(used[2 * i], used[2 * i + 1], px);
-        const d = Math.hypot(px[0] - x, px[1] - y);
-        if (d < bestD) (bestD = d), (best = i === n ? params.ctrl.length - 1 : i);
-      }
-      return best;
-    },
-    move(i, x, y) {
-      view.toWorld(world, x, y);
-      const ctrl = params.ctrl.map((c) => [...c]);
-      ctrl[i] = [world[0], world[1]];
-      ctx.setParams({ ctrl });
-    },
+        for (let i = 0; i <= n; i++) labels.at(view, i === 0 ? 'P0 start' : i === n ? `P${n} end` : `P${i}`, used[2 * i], used[2 * i + 1], 0, 10, -20);
+        labels.at(view, `B(${formatNumber(p.t)})`, b[0], b[1], 0, 12, 6, 'title');
+        if (len > 1e-9) labels.at(view, 'velocity B′(t) × ¼', ex, ey, 0, 8, -8, 'muted');
+      },
+    };
   });
-
-  let w = 0, h = 0;
-  return {
-    update(p) {
-      params = p;
-      draw();
-    },
-    render(renderer: WebGLRenderer, width: number, height: number) {
-      if (width !== w || height !== h) {
-        w = width;
-        h = height;
-        view.layout(0, 0, width, height);
-        draw();
-      }
-      view.render(renderer, height);
-    },
-    dispose() {
-      disposeObject(view.scene);
-      labels.dispose();
-    },
-  };
 }

@@ -175,3 +175,8 @@ export function tile(views: readonly View[], r: Rect, direction: 'row' | 'column
 export function whole(width: number, height: number): Rect {
   return { x: 0, y: 0, width, height };
 }
+
+/** The layout of a one-view figure: the view fills the canvas. */
+export function fillCanvas(view: View): (width: number, height: number) => void {
+  return (width, height) => view.layout(0, 0, width, height);
+}

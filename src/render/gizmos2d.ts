@@ -44,6 +44,15 @@ export class Stroke {
     (this.mesh.material as MeshBasicMaterial).color.setHex(color);
   }
 
+  /** A single segment (x0, y0)–(x1, y1): an arm, a playhead. */
+  segment(x0: number, y0: number, x1: number, y1: number, unitsPerPixel: number): void {
+    const s = this.seg;
+    s[0] = x0; s[1] = y0; s[2] = x1; s[3] = y1;
+    this.set(s, 2, unitsPerPixel);
+  }
+
+  private readonly seg = new Float64Array(4);
+
   /**
    * @param xy flat x,y pairs
    * @param count number of points used (≤ capacity)
@@ -95,6 +104,33 @@ export class Stroke {
     this.geometry.dispose();
     (this.mesh.material as MeshBasicMaterial).dispose();
   }
+}
+
+/**
+ * `count` points (x, y pairs) round a circle of `radius` about the origin,
+ * the last equal to the first so a Stroke closes it.
+ */
+export function circlePoints(count: number, radius = 1): Float64Array {
+  const xy = new Float64Array(2 * count);
+  for (let i = 0; i < count; i++) {
+    xy[2 * i] = radius * Math.cos((2 * Math.PI * i) / (count - 1));
+    xy[2 * i + 1] = radius * Math.sin((2 * Math.PI * i) / (count - 1));
+  }
+  return xy;
+}
+
+/**
+ * `count` points (x, y pairs) along an arc of a circle of `radius` about the
+ * origin, from angle `from` to `to` (radians, counter-clockwise for to > from),
+ * written into out (no allocation: an arc that changes with the parameters).
+ */
+export function arcPoints(out: Float64Array, count: number, radius: number, from: number, to: number): Float64Array {
+  for (let i = 0; i < count; i++) {
+    const a = from + ((to - from) * i) / (count - 1);
+    out[2 * i] = radius * Math.cos(a);
+    out[2 * i + 1] = radius * Math.sin(a);
+  }
+  return out;
 }
 
 /** Up to `capacity` flat discs whose radius is given in CSS pixels (2D views). */

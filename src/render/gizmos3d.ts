@@ -163,10 +163,20 @@ export function orient(obj: Object3D, q: ArrayLike<number>): void {
  */
 export function ghost<T extends Object3D>(obj: T, color: number, opacity: number): T {
   obj.traverse((o) => {
+    if ((o as Mesh).isMesh) ((o as Mesh).material as MeshLambertMaterial).color.setHex(color);
+  });
+  return translucent(obj, opacity);
+}
+
+/**
+ * Makes an object translucent in its own colours (a pose "before", shown
+ * behind the current one): drawn after the opaque objects, hiding none.
+ */
+export function translucent<T extends Object3D>(obj: T, opacity: number): T {
+  obj.traverse((o) => {
     const mesh = o as Mesh;
     if (!mesh.isMesh) return;
     const m = mesh.material as MeshLambertMaterial;
-    m.color.setHex(color);
     m.transparent = true;
     m.opacity = opacity;
     m.depthWrite = false;

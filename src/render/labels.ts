@@ -43,6 +43,12 @@ export class Labels {
     this.add(text, this.px[0] + dx, this.px[1] + dy, className);
   }
 
+  /** Like at(), but only when the point falls inside the view (a label that would float off it is left out). */
+  atInside(view: { toPixel(out: number[], x: number, y?: number, z?: number): number[]; contains(px: number, py: number): boolean }, text: string, x: number, y: number, z = 0, dx = 0, dy = 0, className = ''): void {
+    view.toPixel(this.px, x, y, z);
+    if (view.contains(this.px[0], this.px[1])) this.add(text, this.px[0] + dx, this.px[1] + dy, className);
+  }
+
   private readonly px = [0, 0];
 
   /** Hides the labels not placed since begin(). */

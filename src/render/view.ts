@@ -141,6 +141,17 @@ export function fitDistance(radius: number, fovY: number, aspect: number): numbe
 }
 
 /**
+ * Camera distance at which a disc of `radius` about the target, facing the
+ * camera, just fits the view: radius / tan(smaller half-angle). Closer than
+ * fitDistance (which fits the whole sphere), for an object that should fill
+ * its view rather than clear its edges.
+ */
+export function fitFaceDistance(radius: number, fovY: number, aspect: number): number {
+  const tanY = Math.tan(fovY / 2);
+  return radius / (tanY * Math.min(1, aspect));
+}
+
+/**
  * A lit perspective view. The camera orbits the origin on a sphere at
  * (azimuth, elevation) in the course's convention (src/core/angles.ts:
  * azimuth about +y from +z towards +x), or fits a radius.
@@ -211,4 +222,13 @@ export class View3D extends View {
     out[2] = origin.z + s * dir.z;
     return out;
   }
+}
+
+/**
+ * Moves a view's camera to fitFaceDistance(radius), but no closer than
+ * `minDistance`; call after layout (the distance depends on the aspect).
+ */
+export function fitFace(view: View3D, radius: number, minDistance = 0): void {
+  view.distance = Math.max(minDistance, fitFaceDistance(radius, (view.camera.fov * Math.PI) / 180, view.width / view.height));
+  view.placeCamera();
 }
