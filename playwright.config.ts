@@ -20,7 +20,8 @@ export default defineConfig({
   workers: 2,
   // Software GL on a busy machine: one retry on CI for pixel timing, none locally.
   retries: process.env.CI ? 1 : 0,
-  reporter: 'list',
+  // The list as tests run; at the end, the e2e seconds per lesson (the CI budget is per lesson).
+  reporter: [['list'], ['./e2e/timing-reporter.ts']],
   // SwiftShader is slow; tests that load dozens of pages ask for a multiple of this.
   timeout: 60_000 * scale,
   expect: { timeout: 10_000 * scale },

@@ -5,6 +5,12 @@
  *
  * Every test fails on any console error, uncaught error, CSP violation or
  * alert() of its pages (the guard fixture in e2e/helpers.ts).
+ *
+ * What needs no browser runs in Node by the thousand (tests/lessons/schemas.test.ts:
+ * hostile URLs, clamping, snapping, notices, round trips over each lesson's
+ * schema; tests/ui/embed.test.ts). Here a sample of each proves the page wires
+ * it up, and tests that can share a page do (a page load costs seconds on
+ * software GL): about four tests per lesson.
  */
 import AxeBuilder from '@axe-core/playwright';
 import type { Browser, Locator, Page } from '@playwright/test';
@@ -19,6 +25,7 @@ import {
   invalidParams,
   openLesson,
   params,
+  reveal,
   sameValue,
   schemaOf,
   seedOf,
@@ -28,23 +35,18 @@ import {
   type Params,
   type Schema,
 } from './helpers';
-import { expectationFor, hostileQueries } from './hostile';
+import { expectationFor, sampleQueries, SAMPLE_KINDS, searchOf } from './hostile';
 import { lessons, type E2ELesson } from './lessons';
 
 const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'];
-/** Hostile query strings per lesson, and how many one test loads. */
-const HOSTILE_COUNT = 200;
-const HOSTILE_CHUNK = 25;
 /**
- * Every HOSTILE_WEBGL_EVERY-th hostile URL loads with WebGL2 (all figures,
- * real scenes); the others load with WebGL2 switched off, which runs the same
- * URL parsing, validation, notices, controls, plots and readouts at a quarter
- * of the cost on software GL. E2E_HOSTILE_WEBGL=all loads every one with WebGL2.
+ * Remounts per lesson: enough that the figures' contexts, had they leaked,
+ * would pass Chromium's limit of 16 live WebGL contexts and log its warning
+ * (the memory check catches smaller leaks at any count).
  */
-const HOSTILE_WEBGL_EVERY = process.env.E2E_HOSTILE_WEBGL === 'all' ? 1 : 4;
-/** The controls test is split in this many tests (control i goes to part i mod PARTS). */
-const CONTROL_PARTS = 2;
-const REMOUNTS = 30;
+const LEAK_CONTEXTS = 17;
+const MIN_REMOUNTS = 5;
+const remountsFor = (l: E2ELesson) => Math.max(MIN_REMOUNTS, Math.ceil(LEAK_CONTEXTS / Math.max(1, l.figures.length)));
 
 async function axe(page: Page, what: string): Promise<void> {
   // @axe-core/playwright may type against another playwright-core version than @playwright/test.
@@ -88,25 +90,11 @@ test.describe('site', () => {
     await axe(page, 'the home page');
   });
 
-  test('prev/next links point to the neighbouring lessons (static HTML)', async ({ browser, baseURL }) => {
+  // One context without JavaScript, one load per lesson, for both static checks.
+  test('built HTML reads without JavaScript: h1, prose, math, placeholders, prev/next links', async ({ browser, baseURL }) => {
     await withoutJavaScript(browser, baseURL, async (page) => {
       for (let i = 0; i < lessons.length; i++) {
-        await page.goto(url(lessons[i]));
-        const base = page.url().replace(/[?#].*$/, '');
-        const hrefOf = async (rel: string) => {
-          const a = page.locator(`.pager a[rel="${rel}"]`);
-          return (await a.count()) ? new URL((await a.getAttribute('href'))!, base).href : null;
-        };
-        const expected = (l?: E2ELesson) => (l ? new URL(`../${l.slug}/`, base).href : null);
-        expect(await hrefOf('prev'), `${lessons[i].slug}: previous`).toBe(expected(lessons[i - 1]));
-        expect(await hrefOf('next'), `${lessons[i].slug}: next`).toBe(expected(lessons[i + 1]));
-      }
-    });
-  });
-
-  test('built HTML reads without JavaScript: h1, prose and math', async ({ browser, baseURL }) => {
-    await withoutJavaScript(browser, baseURL, async (page) => {
-      for (const l of lessons) {
+        const l = lessons[i];
         await page.goto(url(l));
         await expect(page.locator('article h1'), l.slug).toHaveText(l.title);
         expect(await page.locator('article p').count(), `${l.slug}: paragraphs`).toBeGreaterThan(2);
@@ -114,6 +102,14 @@ test.describe('site', () => {
         if (/\$[^$\s][^$]*\$/.test(md)) expect(await page.locator('article math').count(), `${l.slug}: <math> elements`).toBeGreaterThan(0);
         await expect(page.locator('figure[data-figure]')).toHaveCount(l.figures.length);
         await expect(page.locator('.figure-placeholder').first(), `${l.slug}: says where the figure will be`).toBeVisible();
+        const base = page.url().replace(/[?#].*$/, '');
+        const hrefOf = async (rel: string) => {
+          const a = page.locator(`.pager a[rel="${rel}"]`);
+          return (await a.count()) ? new URL((await a.getAttribute('href'))!, base).href : null;
+        };
+        const expected = (n?: E2ELesson) => (n ? new URL(`../${n.slug}/`, base).href : null);
+        expect(await hrefOf('prev'), `${l.slug}: previous`).toBe(expected(lessons[i - 1]));
+        expect(await hrefOf('next'), `${l.slug}: next`).toBe(expected(lessons[i + 1]));
       }
     });
   });
@@ -138,163 +134,135 @@ async function withoutJavaScript(browser: Browser, baseURL: string | undefined, 
 
 for (const lesson of lessons) {
   test.describe(`lesson ${lesson.slug}`, () => {
-    test('loads clean; every figure draws something', async ({ page, guard }) => {
+    // One page at the default state serves the checks that only read it, or
+    // change it and put it back: each page load costs seconds on software GL.
+    test(`default page: loads clean, axe, context loss, ${remountsFor(lesson)} remounts, keyboard`, async ({ page, guard }) => {
+      slow(3);
       await openLesson(page, url(lesson));
-      const hook = await page.evaluate(() => ({ id: window.__lesson!.id, figures: window.__lesson!.figures, webgl2: window.__lesson!.info().webgl2 }));
-      expect(hook.id).toBe(lesson.slug);
-      expect(hook.webgl2, 'WebGL2 in this Chromium').toBe(true);
-      expect(hook.figures, 'figures mounted, in lesson.md order').toEqual(lesson.figures);
-      const snaps = await snapshots(page);
-      for (const id of lesson.figures) {
-        expect(snaps[id], `figure ${id} has a canvas`).toBeTruthy();
-        expect(snaps[id].nonBackground, `figure ${id} is not blank`).toBeGreaterThan(0.01);
-      }
-      await expect(page.locator('.notice')).toHaveCount(0);
-      guard.expectClean(lesson.slug);
+
+      await test.step('loads clean; every figure draws something', async () => {
+        const hook = await page.evaluate(() => ({ id: window.__lesson!.id, figures: window.__lesson!.figures, webgl2: window.__lesson!.info().webgl2 }));
+        expect(hook.id).toBe(lesson.slug);
+        expect(hook.webgl2, 'WebGL2 in this Chromium').toBe(true);
+        expect(hook.figures, 'figures mounted, in lesson.md order').toEqual(lesson.figures);
+        const snaps = await snapshots(page);
+        for (const id of lesson.figures) {
+          expect(snaps[id], `figure ${id} has a canvas`).toBeTruthy();
+          expect(snaps[id].nonBackground, `figure ${id} is not blank`).toBeGreaterThan(0.01);
+        }
+        await expect(page.locator('.notice')).toHaveCount(0);
+        guard.expectClean(lesson.slug);
+      });
+
+      await test.step('axe: the lesson page', () => axe(page, `lessons/${lesson.slug}/`));
+
+      await test.step('context loss and restore: a notice, then the same pixels', async () => {
+        const before = await hashes(page);
+        for (const id of lesson.figures) {
+          await reveal(page, id);
+          const fig = page.locator(`figure[data-figure="${id}"]`);
+          const status = fig.locator('.figure-status');
+          await fig.locator('[data-stage] canvas').evaluate((c) => {
+            const ext = (c as HTMLCanvasElement).getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+            (c as unknown as { __e2eLose: WEBGL_lose_context }).__e2eLose = ext;
+            ext.loseContext();
+          });
+          await expect(status, `${id}: a notice while the context is lost`).toHaveText(/\S/);
+          await expect(status).toBeVisible();
+          await fig.locator('[data-stage] canvas').evaluate((c) => (c as unknown as { __e2eLose: WEBGL_lose_context }).__e2eLose.restoreContext());
+          await expect(status, `${id}: notice cleared after restore`).toHaveText('');
+          await frame(page);
+          expect(await page.evaluate((f) => window.__lesson!.info().figures[f].lost, id)).toBe(false);
+          expect(await hashes(page), `${id}: pixels after restore`).toEqual(before);
+        }
+      });
+
+      const remounts = remountsFor(lesson);
+      await test.step(`${remounts} remounts (${remounts * lesson.figures.length} contexts): no context warnings, no leaks, same pixels`, async () => {
+        const before = await hashes(page);
+        const baseline = await page.evaluate(() => window.__lesson!.info());
+        for (let i = 0; i < remounts; i++) await page.evaluate(() => window.__lesson!.remount());
+        const after = await hashes(page);
+        const info = await page.evaluate(() => window.__lesson!.info());
+        const warnings = guard.messages.filter((m) => /too many active webgl contexts/i.test(m.text));
+        expect(warnings.map((w) => w.text), 'Chromium warned about WebGL contexts').toEqual([]);
+        expect(info.stats.leakedGeometries, 'geometries still counted when a stage was disposed').toBe(0);
+        expect(info.stats.leakedTextures, 'textures still counted when a stage was disposed').toBe(0);
+        expect(info.stats.active, 'active stages').toBe(lesson.figures.length);
+        expect(info.stats.mounted - info.stats.disposed).toBe(lesson.figures.length);
+        for (const id of lesson.figures) {
+          expect(info.figures[id].memory, `${id}: renderer.info.memory after ${remounts} remounts`).toEqual(baseline.figures[id].memory);
+        }
+        expect(after, 'pixels after remounting').toEqual(before);
+      });
+
+      // Last: it changes the state.
+      await test.step('keyboard only: Tab reaches every control, arrow keys change them', () => keyboardCheck(page));
     });
 
-    for (let part = 0; part < CONTROL_PARTS; part++) {
-      test(`controls change the pixels and the URL, and the URL restores them (part ${part + 1}/${CONTROL_PARTS})`, async ({ page, context }) => {
-        slow(2.5);
-        await openLesson(page, url(lesson));
-        const schema = await schemaOf(page);
-        const all = await visibleControls(page);
-        expect(all.length, 'visible .param-control elements').toBeGreaterThan(0);
-        // Changes accumulate on one page (a reload per control costs too much on
-        // software GL); after the last control of each parameter, a fresh page
-        // opens the URL and must show the same state and the same pixels.
-        const mine = all.filter((_, i) => i % CONTROL_PARTS === part);
-        const fresh = await context.newPage();
-        const failures: string[] = [];
-        for (const [j, c] of mine.entries()) {
-          const control = page.locator(c.selector).nth(c.occurrence);
-          if (!(await control.isVisible()) || (await control.isDisabled())) {
-            test.info().annotations.push({ type: 'skipped control', description: `${c.label}: hidden or disabled after earlier changes` });
-            continue;
+    test('controls change the pixels and the URL, and the URL restores them', async ({ page, context }) => {
+      slow(3);
+      await openLesson(page, url(lesson));
+      const schema = await schemaOf(page);
+      const all = await visibleControls(page);
+      expect(all.length, 'visible .param-control elements').toBeGreaterThan(0);
+      // Changes accumulate on one page; at a checkpoint a fresh page opens the
+      // URL and must show the same state and pixels. Every change so far is in
+      // that URL, so two checkpoints (midway, at the end) cover every control;
+      // that each state's link round-trips is proven per value in Node
+      // (tests/lessons/schemas.test.ts).
+      const lastOfParam = all.flatMap((c, j) => (all[j + 1]?.param === c.param ? [] : [j]));
+      const checkpoints = new Set([lastOfParam[Math.floor((lastOfParam.length - 1) / 2)], all.length - 1]);
+      const fresh = await context.newPage();
+      const failures: string[] = [];
+      let beforeHash = await hashes(page);
+      let beforeParams = await params(page);
+      const restore = async (after: string) => {
+        const search = await page.evaluate(() => location.search);
+        const afterParams = await params(page);
+        const afterHash = await hashes(page);
+        await openLesson(fresh, url(lesson, search));
+        const restoredParams = await params(fresh);
+        const restoredHash = await hashes(fresh);
+        for (const k of Object.keys(schema)) {
+          if (!sameValue(restoredParams[k], afterParams[k])) {
+            failures.push(`after ${after}: ${search} restores ${k}=${JSON.stringify(restoredParams[k])}, not ${JSON.stringify(afterParams[k])}`);
           }
-          const beforeHash = await hashes(page);
-          const beforeParams = await params(page);
+        }
+        for (const id of Object.keys(afterHash)) {
+          if (restoredHash[id] !== afterHash[id]) failures.push(`after ${after}: ${search} restores different pixels in figure ${id}`);
+        }
+        if (await fresh.locator('.notice').count()) failures.push(`after ${after}: ${search} shows a notice: ${await fresh.locator('.notice').first().textContent()}`);
+      };
+      for (const [j, c] of all.entries()) {
+        const control = page.locator(c.selector).nth(c.occurrence);
+        if (!(await control.isVisible()) || (await control.isDisabled())) {
+          test.info().annotations.push({ type: 'skipped control', description: `${c.label}: hidden or disabled after earlier changes` });
+        } else {
           const beforeSearch = await page.evaluate(() => location.search);
           const what = await changeControl(control, c, schema, beforeParams);
           if (!what) {
             failures.push(`${c.label}: found no other valid value to set`);
-            continue;
+          } else {
+            await frame(page);
+            const afterHash = await hashes(page);
+            const afterParams = await params(page);
+            if (sameValue(afterParams[c.param], beforeParams[c.param])) failures.push(`${c.label}: ${what} did not change __lesson.params.${c.param}`);
+            if (Object.keys(afterHash).every((id) => afterHash[id] === beforeHash[id])) failures.push(`${c.label}: ${what} changed no figure's pixels`);
+            await page
+              .waitForFunction((before) => location.search !== before, beforeSearch, { timeout: 3000 })
+              .catch(() => failures.push(`${c.label}: ${what} did not change location.search (still ${JSON.stringify(beforeSearch)})`));
+            beforeHash = afterHash;
+            beforeParams = afterParams;
           }
-          await frame(page);
-          const afterHash = await hashes(page);
-          const afterParams = await params(page);
-          if (sameValue(afterParams[c.param], beforeParams[c.param])) failures.push(`${c.label}: ${what} did not change __lesson.params.${c.param}`);
-          if (Object.keys(afterHash).every((id) => afterHash[id] === beforeHash[id])) failures.push(`${c.label}: ${what} changed no figure's pixels`);
-          let search = beforeSearch;
-          await expect
-            .poll(async () => (search = await page.evaluate(() => location.search)), { message: `${c.label}: URL after ${what}`, timeout: 3000 })
-            .not.toBe(beforeSearch)
-            .catch(() => failures.push(`${c.label}: ${what} did not change location.search (still ${JSON.stringify(beforeSearch)})`));
-          if (mine[j + 1]?.param === c.param) continue;
-          await openLesson(fresh, url(lesson, search));
-          const restoredParams = await params(fresh);
-          const restoredHash = await hashes(fresh);
-          for (const k of Object.keys(schema)) {
-            if (!sameValue(restoredParams[k], afterParams[k])) {
-              failures.push(`${c.label}: ${search} restores ${k}=${JSON.stringify(restoredParams[k])}, not ${JSON.stringify(afterParams[k])}`);
-            }
-          }
-          for (const id of Object.keys(afterHash)) {
-            if (restoredHash[id] !== afterHash[id]) failures.push(`${c.label}: ${search} restores different pixels in figure ${id}`);
-          }
-          if (await fresh.locator('.notice').count()) failures.push(`${c.label}: ${search} shows a notice: ${await fresh.locator('.notice').first().textContent()}`);
         }
-        expect(failures, failures.join('\n')).toEqual([]);
-      });
-    }
-
-    test('keyboard only: Tab reaches every control, arrow keys change them', async ({ page }) => {
-      slow(2);
-      await openLesson(page, url(lesson));
-      const expected = await page.evaluate(() => {
-        const sel = 'a[href], button, input, select, textarea, summary, [tabindex]';
-        let n = 0;
-        const inFigures: { key: string; desc: string; param: boolean }[] = [];
-        for (const e of document.querySelectorAll<HTMLElement>(sel)) {
-          e.dataset.e2eFocus = String(n++);
-          const disabled = (e as HTMLInputElement).disabled === true;
-          if (disabled || e.tabIndex < 0 || !e.checkVisibility({ visibilityProperty: true })) continue;
-          if (!e.closest('figure[data-figure]')) continue;
-          const desc = `${e.tagName.toLowerCase()}${e.id ? `#${e.id}` : ''}${(e as HTMLInputElement).type ? `[type=${(e as HTMLInputElement).type}]` : ''} "${(e.getAttribute('aria-label') ?? e.textContent ?? '').trim().slice(0, 30)}"`;
-          inFigures.push({ key: e.dataset.e2eFocus, desc, param: e.classList.contains('param-control') });
-        }
-        return { total: n, inFigures };
-      });
-      expect(expected.inFigures.some((e) => e.param), 'a focusable .param-control').toBe(true);
-
-      // Tab from the top of the page; the page logs where focus goes.
-      await page.evaluate(() => {
-        (document.activeElement as HTMLElement | null)?.blur();
-        const log: string[] = ((window as unknown as { __e2eFocus: string[] }).__e2eFocus = []);
-        document.addEventListener('focusin', (e) => log.push((e.target as HTMLElement).dataset?.e2eFocus ?? '?'), true);
-      });
-      const wanted = expected.inFigures.map((e) => e.key);
-      let visited = new Set<string>();
-      for (let pressed = 0; pressed < expected.total + 20; ) {
-        for (let k = 0; k < 25; k++, pressed++) await page.keyboard.press('Tab');
-        const log = await page.evaluate(() => (window as unknown as { __e2eFocus: string[] }).__e2eFocus);
-        visited = new Set(log);
-        if (wanted.every((k) => visited.has(k)) || log.indexOf(log[0], 1) > 0) break; // all seen, or wrapped around
-      }
-      const missed = expected.inFigures.filter((e) => !visited.has(e.key)).map((e) => e.desc);
-      expect(missed, `not reachable with Tab:\n${missed.join('\n')}`).toEqual([]);
-
-      // Arrow keys and Space change each control; the lesson's params follow.
-      const failures: string[] = [];
-      const controls = await page.evaluate(() =>
-        [...document.querySelectorAll<HTMLElement>('figure[data-figure] input, figure[data-figure] select')]
-          .filter((e) => !(e as HTMLInputElement).disabled && e.checkVisibility({ visibilityProperty: true }))
-          .map((e) => {
-            const i = e as HTMLInputElement;
-            return {
-              key: e.dataset.e2eFocus!,
-              kind: e.tagName === 'SELECT' ? 'select' : i.type,
-              param: e.classList.contains('param-control') ? (e.dataset.param ?? null) : null,
-              atMax: i.type === 'range' || i.type === 'number' ? Number(i.value) >= Number(i.max) : false,
-              lastOption: e.tagName === 'SELECT' ? (e as HTMLSelectElement).selectedIndex === (e as HTMLSelectElement).options.length - 1 : false,
-              desc: `${e.tagName.toLowerCase()}#${e.id}`,
-            };
-          })
-          .filter((c) => ['range', 'number', 'select', 'checkbox'].includes(c.kind)),
-      );
-      for (const c of controls) {
-        const el = page.locator(`[data-e2e-focus="${c.key}"]`);
-        await el.focus();
-        const before = await el.evaluate((e) => ((e as HTMLInputElement).type === 'checkbox' ? String((e as HTMLInputElement).checked) : (e as HTMLInputElement).value));
-        const p0 = c.param ? (await params(page))[c.param] : undefined;
-        const key =
-          c.kind === 'range' ? (c.atMax ? 'ArrowLeft' : 'ArrowRight') : c.kind === 'number' ? (c.atMax ? 'ArrowDown' : 'ArrowUp') : c.kind === 'select' ? (c.lastOption ? 'ArrowUp' : 'ArrowDown') : 'Space';
-        await page.keyboard.press(key);
-        const after = await el.evaluate((e) => ((e as HTMLInputElement).type === 'checkbox' ? String((e as HTMLInputElement).checked) : (e as HTMLInputElement).value));
-        if (after === before) failures.push(`${c.desc}: ${key} did not change its value (${before})`);
-        if (c.param) {
-          const p1 = (await params(page))[c.param];
-          if (sameValue(p0, p1)) failures.push(`${c.desc}: ${key} did not change __lesson.params.${c.param}`);
-        }
+        if (checkpoints.has(j)) await restore(c.label);
       }
       expect(failures, failures.join('\n')).toEqual([]);
     });
 
-    test('axe: the lesson page', async ({ page }) => {
+    test('embed mode: the figure alone, no axe violations, and its height posted to the parent frame', async ({ page, baseURL }) => {
       slow(2);
-      await openLesson(page, url(lesson));
-      await axe(page, `lessons/${lesson.slug}/`);
-    });
-
-    for (const id of lesson.figures) {
-      test(`axe: the embedded figure ${id}`, async ({ page }) => {
-        await openLesson(page, url(lesson, `?embed=1&figure=${id}`));
-        await axe(page, `lessons/${lesson.slug}/?embed=1&figure=${id}`);
-      });
-    }
-
-    test('embed mode: the figure alone, and its height posted to the parent frame', async ({ page, baseURL }) => {
-      slow(1.5);
       for (const id of lesson.figures) {
         await openLesson(page, url(lesson, `?embed=1&figure=${id}`));
         for (const chrome of ['.site-header', '.site-footer', '.pager', 'article']) {
@@ -306,6 +274,7 @@ for (const lesson of lessons) {
         await expect(fig.locator('[data-stage] canvas')).toBeVisible();
         await expect(fig.locator('.controls')).toBeVisible();
         expect(Object.keys(await hashes(page))).toEqual([id]);
+        await test.step(`axe: the embedded figure ${id}`, () => axe(page, `lessons/${lesson.slug}/?embed=1&figure=${id}`));
       }
       // An instructor's page, on the same origin, resizing the iframe as an LMS does.
       const parentUrl = new URL('__e2e/parent.html', baseURL).href;
@@ -346,117 +315,136 @@ addEventListener('message', (e) => {
       }
     });
 
-    for (let start = 0; start < HOSTILE_COUNT; start += HOSTILE_CHUNK) {
-      const seed = seedOf(lesson.slug);
-      const end = Math.min(HOSTILE_COUNT, start + HOSTILE_CHUNK);
-      test(`hostile query strings ${start + 1}–${end} of ${HOSTILE_COUNT} (seed ${seed}) are harmless and leave valid state`, async ({ page, context, guard }) => {
-        slow(2);
-        guard.disabled = true; // checked per URL below, with the URL in the message
-        const noGL = await context.newPage();
-        await noGL.addInitScript(disableWebGL2);
-        await openLesson(noGL, url(lesson));
-        const schema = await schemaOf(noGL);
-        const baselineScripts = await noGL.evaluate(() => document.scripts.length);
-        guard.expectClean('the clean page');
-        const queries = hostileQueries(schema, lesson.figures, seed, HOSTILE_COUNT).slice(start, end);
-        const failures: string[] = [];
-        const tally = { notice: 0, quiet: 0, unsure: 0 };
-        const t0 = Date.now();
-        for (const [i, q] of queries.entries()) {
-          const n = start + i;
-          const webgl = n % HOSTILE_WEBGL_EVERY === 0;
-          const p = webgl ? page : noGL;
-          const mark = guard.mark();
-          const label = `#${n + 1}${webgl ? '' : ' (no WebGL)'} ${q.length > 140 ? `${q.slice(0, 140)}…` : q}`;
-          try {
-            await openLesson(p, url(lesson, q));
-          } catch (e) {
-            failures.push(`${label}: page did not load: ${(e as Error).message.split('\n')[0]}`);
-            continue;
-          }
-          const s = await p.evaluate(inspectState);
-          for (const pr of guard.since(mark)) failures.push(`${label}: [${pr.kind}] ${pr.text.split('\n')[0]}`);
-          if (s.injected) failures.push(`${label}: ${s.injected} injected element(s) (img[src=x], [onerror], [onload])`);
-          if (s.scripts !== baselineScripts) failures.push(`${label}: ${s.scripts} <script> elements, expected ${baselineScripts}`);
-          if (s.webgl2 !== webgl) failures.push(`${label}: WebGL2 is ${s.webgl2}, expected ${webgl}`);
-          for (const why of invalidParams(schema, s.params)) failures.push(`${label}: invalid state ${why}`);
-          for (const why of controlMismatches(schema, s.params, s.controls)) failures.push(`${label}: control ${why}`);
-          const exp = expectationFor(schema, lesson.figures, s.search);
-          tally[exp.notice ? 'notice' : exp.quiet ? 'quiet' : 'unsure']++;
-          if (exp.embed !== s.embed) failures.push(`${label}: embed mode is ${s.embed}, expected ${exp.embed}`);
-          if (exp.notice && s.notices.length === 0) failures.push(`${label}: no visible .notice, though: ${exp.reasons.join('; ')}`);
-          if (exp.quiet && s.notices.length > 0) failures.push(`${label}: notice for a valid address: ${s.notices[0]}`);
-          for (const [k, v] of Object.entries(exp.values)) {
-            if (!sameValue(s.params[k], v)) failures.push(`${label}: ${k} is ${JSON.stringify(s.params[k])}, the URL said ${JSON.stringify(v)}`);
-          }
-        }
-        const seconds = (Date.now() - t0) / 1000;
-        test.info().annotations.push({ type: 'timing', description: `${queries.length} loads in ${seconds.toFixed(1)} s` });
-        console.log(
-          `[${lesson.slug}] hostile ${start + 1}–${end}: ${queries.length} loads in ${seconds.toFixed(1)} s ` +
-            `(${tally.notice} must show a notice, ${tally.quiet} must not, ${tally.unsure} either)`,
-        );
-        expect(failures, `${failures.length} problem(s):\n${failures.slice(0, 40).join('\n')}`).toEqual([]);
+    const seed = seedOf(lesson.slug);
+    test(`without WebGL2 a fallback per figure; ${SAMPLE_KINDS.length} kinds of hostile URL (seed ${seed}) are harmless and leave valid state`, async ({ page, context, guard }) => {
+      slow(2);
+      guard.disabled = true; // checked per URL below, with the URL in the message
+      const noGL = await context.newPage();
+      await noGL.addInitScript(disableWebGL2);
+      await openLesson(noGL, url(lesson));
+      await test.step('without WebGL2: a fallback per figure, the prose intact, no errors', async () => {
+        const fallbacks = noGL.locator('.figure-fallback');
+        await expect(fallbacks).toHaveCount(lesson.figures.length);
+        for (let i = 0; i < lesson.figures.length; i++) await expect(fallbacks.nth(i)).toBeVisible();
+        await expect(noGL.locator('article h1')).toHaveText(lesson.title);
+        expect(await noGL.locator('article p').count()).toBeGreaterThan(2);
+        expect(await noGL.evaluate(() => window.__lesson!.info().webgl2)).toBe(false);
+        expect(await noGL.locator('figure[data-figure] [data-stage] canvas').count(), 'no WebGL canvases').toBe(0);
+        guard.expectClean('the page without WebGL2');
       });
-    }
-
-    test('context loss and restore: a notice, then the same pixels', async ({ page }) => {
-      await openLesson(page, url(lesson));
-      const before = await hashes(page);
-      for (const id of lesson.figures) {
-        const fig = page.locator(`figure[data-figure="${id}"]`);
-        const status = fig.locator('.figure-status');
-        await fig.locator('[data-stage] canvas').evaluate((c) => {
-          const ext = (c as HTMLCanvasElement).getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
-          (c as unknown as { __e2eLose: WEBGL_lose_context }).__e2eLose = ext;
-          ext.loseContext();
-        });
-        await expect(status, `${id}: a notice while the context is lost`).toHaveText(/\S/);
-        await expect(status).toBeVisible();
-        await fig.locator('[data-stage] canvas').evaluate((c) => (c as unknown as { __e2eLose: WEBGL_lose_context }).__e2eLose.restoreContext());
-        await expect(status, `${id}: notice cleared after restore`).toHaveText('');
-        await frame(page);
-        expect(await page.evaluate((f) => window.__lesson!.info().figures[f].lost, id)).toBe(false);
-        expect(await hashes(page), `${id}: pixels after restore`).toEqual(before);
+      const schema = await schemaOf(noGL);
+      const baselineScripts = await noGL.evaluate(() => document.scripts.length);
+      // The sample proves the page wires the URL rules up; thousands of queries
+      // against the same oracle run in Node (tests/lessons/schemas.test.ts).
+      const sample = sampleQueries(schema, lesson.figures, seed);
+      if (Object.keys(schema).length) expect(sample.map((s) => s.kind), 'every kind of hostile URL').toEqual([...SAMPLE_KINDS]);
+      const failures: string[] = [];
+      for (const [n, { kind, query: q }] of sample.entries()) {
+        // Half with WebGL2 (all figures, real scenes), half without.
+        const webgl = n % 2 === 0;
+        const p = webgl ? page : noGL;
+        const mark = guard.mark();
+        const label = `#${n + 1} ${kind}${webgl ? '' : ' (no WebGL)'} ${q.length > 140 ? `${q.slice(0, 140)}…` : q}`;
+        try {
+          await openLesson(p, url(lesson, q));
+        } catch (e) {
+          failures.push(`${label}: page did not load: ${(e as Error).message.split('\n')[0]}`);
+          continue;
+        }
+        const s = await p.evaluate(inspectState);
+        for (const pr of guard.since(mark)) failures.push(`${label}: [${pr.kind}] ${pr.text.split('\n')[0]}`);
+        if (s.injected) failures.push(`${label}: ${s.injected} injected element(s) (img[src=x], [onerror], [onload])`);
+        if (s.scripts !== baselineScripts) failures.push(`${label}: ${s.scripts} <script> elements, expected ${baselineScripts}`);
+        if (s.webgl2 !== webgl) failures.push(`${label}: WebGL2 is ${s.webgl2}, expected ${webgl}`);
+        for (const why of invalidParams(schema, s.params)) failures.push(`${label}: invalid state ${why}`);
+        for (const why of controlMismatches(schema, s.params, s.controls)) failures.push(`${label}: control ${why}`);
+        const exp = expectationFor(schema, lesson.figures, s.search);
+        if (s.search !== searchOf(q)) failures.push(`${label}: location.search is ${s.search}, Node's URL parser says ${searchOf(q)}`);
+        if (exp.embed !== s.embed) failures.push(`${label}: embed mode is ${s.embed}, expected ${exp.embed}`);
+        if (exp.notice && s.notices.length === 0) failures.push(`${label}: no visible .notice, though: ${exp.reasons.join('; ')}`);
+        if (exp.quiet && s.notices.length > 0) failures.push(`${label}: notice for a valid address: ${s.notices[0]}`);
+        for (const [k, v] of Object.entries(exp.values)) {
+          if (!sameValue(s.params[k], v)) failures.push(`${label}: ${k} is ${JSON.stringify(s.params[k])}, the URL said ${JSON.stringify(v)}`);
+        }
       }
-    });
-
-    test(`${REMOUNTS} remounts: no context warnings, no leaks, same pixels`, async ({ page, guard }) => {
-      slow(3);
-      await openLesson(page, url(lesson));
-      const before = await hashes(page);
-      const baseline = await page.evaluate(() => window.__lesson!.info());
-      for (let i = 0; i < REMOUNTS; i++) await page.evaluate(() => window.__lesson!.remount());
-      const after = await hashes(page);
-      const info = await page.evaluate(() => window.__lesson!.info());
-      const warnings = guard.messages.filter((m) => /too many active webgl contexts/i.test(m.text));
-      expect(warnings.map((w) => w.text), 'Chromium warned about WebGL contexts').toEqual([]);
-      expect(info.stats.leakedGeometries, 'geometries still counted when a stage was disposed').toBe(0);
-      expect(info.stats.leakedTextures, 'textures still counted when a stage was disposed').toBe(0);
-      expect(info.stats.active, 'active stages').toBe(lesson.figures.length);
-      expect(info.stats.mounted - info.stats.disposed).toBe(lesson.figures.length);
-      for (const id of lesson.figures) {
-        expect(info.figures[id].memory, `${id}: renderer.info.memory after ${REMOUNTS} remounts`).toEqual(baseline.figures[id].memory);
-      }
-      expect(after, 'pixels after remounting').toEqual(before);
-    });
-
-    test('without WebGL2: a fallback per figure, the prose intact, no errors', async ({ page }) => {
-      await page.addInitScript(disableWebGL2);
-      await openLesson(page, url(lesson));
-      const fallbacks = page.locator('.figure-fallback');
-      await expect(fallbacks).toHaveCount(lesson.figures.length);
-      for (let i = 0; i < lesson.figures.length; i++) await expect(fallbacks.nth(i)).toBeVisible();
-      await expect(page.locator('article h1')).toHaveText(lesson.title);
-      expect(await page.locator('article p').count()).toBeGreaterThan(2);
-      expect(await page.evaluate(() => window.__lesson!.info().webgl2)).toBe(false);
-      expect(await page.locator('figure[data-figure] [data-stage] canvas').count(), 'no WebGL canvases').toBe(0);
+      expect(failures, `${failures.length} problem(s):\n${failures.join('\n')}`).toEqual([]);
     });
   });
 }
 
 // ---------------------------------------------------------------------------
 // Helpers of this suite.
+
+/** Tab from the top reaches every control in the figures; arrow keys and Space change each one, and the params follow. */
+async function keyboardCheck(page: Page): Promise<void> {
+  const expected = await page.evaluate(() => {
+    const sel = 'a[href], button, input, select, textarea, summary, [tabindex]';
+    let n = 0;
+    const inFigures: { key: string; desc: string; param: boolean }[] = [];
+    for (const e of document.querySelectorAll<HTMLElement>(sel)) {
+      e.dataset.e2eFocus = String(n++);
+      const disabled = (e as HTMLInputElement).disabled === true;
+      if (disabled || e.tabIndex < 0 || !e.checkVisibility({ visibilityProperty: true })) continue;
+      if (!e.closest('figure[data-figure]')) continue;
+      const desc = `${e.tagName.toLowerCase()}${e.id ? `#${e.id}` : ''}${(e as HTMLInputElement).type ? `[type=${(e as HTMLInputElement).type}]` : ''} "${(e.getAttribute('aria-label') ?? e.textContent ?? '').trim().slice(0, 30)}"`;
+      inFigures.push({ key: e.dataset.e2eFocus, desc, param: e.classList.contains('param-control') });
+    }
+    return { total: n, inFigures };
+  });
+  expect(expected.inFigures.some((e) => e.param), 'a focusable .param-control').toBe(true);
+
+  // Tab from the top of the page; the page logs where focus goes.
+  await page.evaluate(() => {
+    (document.activeElement as HTMLElement | null)?.blur();
+    const log: string[] = ((window as unknown as { __e2eFocus: string[] }).__e2eFocus = []);
+    document.addEventListener('focusin', (e) => log.push((e.target as HTMLElement).dataset?.e2eFocus ?? '?'), true);
+  });
+  const wanted = expected.inFigures.map((e) => e.key);
+  let visited = new Set<string>();
+  for (let pressed = 0; pressed < expected.total + 20; ) {
+    for (let k = 0; k < 25; k++, pressed++) await page.keyboard.press('Tab');
+    const log = await page.evaluate(() => (window as unknown as { __e2eFocus: string[] }).__e2eFocus);
+    visited = new Set(log);
+    if (wanted.every((k) => visited.has(k)) || log.indexOf(log[0], 1) > 0) break; // all seen, or wrapped around
+  }
+  const missed = expected.inFigures.filter((e) => !visited.has(e.key)).map((e) => e.desc);
+  expect(missed, `not reachable with Tab:\n${missed.join('\n')}`).toEqual([]);
+
+  // Arrow keys and Space change each control; the lesson's params follow.
+  const failures: string[] = [];
+  const controls = await page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('figure[data-figure] input, figure[data-figure] select')]
+      .filter((e) => !(e as HTMLInputElement).disabled && e.checkVisibility({ visibilityProperty: true }))
+      .map((e) => {
+        const i = e as HTMLInputElement;
+        return {
+          key: e.dataset.e2eFocus!,
+          kind: e.tagName === 'SELECT' ? 'select' : i.type,
+          param: e.classList.contains('param-control') ? (e.dataset.param ?? null) : null,
+          atMax: i.type === 'range' || i.type === 'number' ? Number(i.value) >= Number(i.max) : false,
+          lastOption: e.tagName === 'SELECT' ? (e as HTMLSelectElement).selectedIndex === (e as HTMLSelectElement).options.length - 1 : false,
+          desc: `${e.tagName.toLowerCase()}#${e.id}`,
+        };
+      })
+      .filter((c) => ['range', 'number', 'select', 'checkbox'].includes(c.kind)),
+  );
+  for (const c of controls) {
+    const el = page.locator(`[data-e2e-focus="${c.key}"]`);
+    await el.focus();
+    const before = await el.evaluate((e) => ((e as HTMLInputElement).type === 'checkbox' ? String((e as HTMLInputElement).checked) : (e as HTMLInputElement).value));
+    const p0 = c.param ? (await params(page))[c.param] : undefined;
+    const key =
+      c.kind === 'range' ? (c.atMax ? 'ArrowLeft' : 'ArrowRight') : c.kind === 'number' ? (c.atMax ? 'ArrowDown' : 'ArrowUp') : c.kind === 'select' ? (c.lastOption ? 'ArrowUp' : 'ArrowDown') : 'Space';
+    await page.keyboard.press(key);
+    const after = await el.evaluate((e) => ((e as HTMLInputElement).type === 'checkbox' ? String((e as HTMLInputElement).checked) : (e as HTMLInputElement).value));
+    if (after === before) failures.push(`${c.desc}: ${key} did not change its value (${before})`);
+    if (c.param) {
+      const p1 = (await params(page))[c.param];
+      if (sameValue(p0, p1)) failures.push(`${c.desc}: ${key} did not change __lesson.params.${c.param}`);
+    }
+  }
+  expect(failures, failures.join('\n')).toEqual([]);
+}
 
 /** This test may take k times the configured timeout (it loads many pages). */
 function slow(k: number): void {
@@ -533,7 +521,9 @@ async function changeControl(control: Locator, c: ControlRef, schema: Schema, va
   }
   if (c.kind === 'range' && spec.type === 'range') {
     const cur = values[c.param] as number;
-    const candidates = [spec.max, spec.min, snap(spec.min + 0.37 * (spec.max - spec.min), spec.min, spec.max, spec.step)];
+    // The interior point before min: a parameter under two figures is set twice,
+    // and min after max can be the same picture (an angle of 0° after 360°).
+    const candidates = [spec.max, snap(spec.min + 0.37 * (spec.max - spec.min), spec.min, spec.max, spec.step), spec.min];
     const v = candidates.find((x) => Math.abs(x - cur) > spec.step / 2);
     if (v === undefined) return null;
     await control.evaluate((e, value) => {

@@ -6,30 +6,12 @@
  * Per-lesson specs import { test, expect, openLesson, … } from './helpers'.
  */
 import { test as base, expect, type BrowserContext, type Page } from '@playwright/test';
+import type { Params, Schema } from './schema';
 
 export { expect };
-
-// ---------------------------------------------------------------------------
-// Schema types, as the page's window.__lesson.schema serializes them.
-
-export type ParamSpec =
-  | { type: 'range'; label: string; min: number; max: number; step: number; default: number; unit?: string }
-  | { type: 'select'; label: string; options: Record<string, string>; default: string }
-  | { type: 'checkbox'; label: string; default: boolean }
-  | {
-      type: 'points';
-      label: string;
-      axes: string[];
-      min: number[];
-      max: number[];
-      step: number;
-      minCount: number;
-      maxCount: number;
-      default: number[][];
-      sortedAxis?: number;
-    };
-export type Schema = Record<string, ParamSpec>;
-export type Params = Record<string, unknown>;
+// Schema types, value checks and seeded randomness live in e2e/schema.ts (no
+// Playwright there), so Node unit tests reuse them.
+export * from './schema';
 
 export interface Snap {
   hash: string;
@@ -37,9 +19,6 @@ export interface Snap {
   height: number;
   nonBackground: number;
 }
-
-/** Tolerance for comparing parameter values read back from the page. */
-export const EPS_PARAM = 1e-9;
 
 // ---------------------------------------------------------------------------
 // The guard: everything a page must never do, collected from every page and
@@ -147,10 +126,20 @@ export async function waitForLesson(page: Page, timeoutMs = 20_000 * TIMEOUT_SCA
   }, timeoutMs);
 }
 
-/** Opens a lesson URL (relative to the base URL) and waits for the hook. */
+/**
+ * Opens a lesson URL (relative to the base URL), waits for the hook, and
+ * scrolls every figure into view in turn so each has mounted and drawn.
+ */
 export async function openLesson(page: Page, url: string): Promise<void> {
   await page.goto(url);
   await waitForLesson(page);
+  await reveal(page);
+}
+
+/** Scrolls figure id (or every figure in turn) into view; resolves once it has mounted and drawn. */
+export async function reveal(page: Page, id?: string): Promise<void> {
+  // Optional call: a build from before lazy mounting has no reveal, and every figure is mounted there.
+  await page.evaluate((figure) => window.__lesson?.reveal?.(figure), id);
 }
 
 export async function hashes(page: Page): Promise<Record<string, string>> {
@@ -173,94 +162,21 @@ export async function schemaOf(page: Page): Promise<Schema> {
   return page.evaluate(() => JSON.parse(JSON.stringify(window.__lesson!.schema)) as Schema);
 }
 
+/**
+ * Sets every parameter back to its default through the hook and redraws: a
+ * test that reuses a page opened without a query starts each check from the
+ * state a fresh load would give.
+ */
+export async function resetToDefaults(page: Page): Promise<void> {
+  await page.evaluate(async () => {
+    const hook = window.__lesson!;
+    for (const [k, spec] of Object.entries(hook.schema)) hook.setParam(k, spec.default);
+    await hook.frame();
+  });
+}
+
 /** Renders every figure now and waits one animation frame. */
 export async function frame(page: Page): Promise<void> {
   await page.evaluate(() => window.__lesson!.frame());
 }
 
-// ---------------------------------------------------------------------------
-// Values and the schema.
-
-export function decimals(step: number): number {
-  let d = 0;
-  while (d < 10 && Math.abs(Math.round(step * 10 ** d) - step * 10 ** d) > 1e-9) d++;
-  return d;
-}
-
-export function onStep(x: number, min: number, step: number): boolean {
-  const k = (x - min) / step;
-  return Math.abs(k - Math.round(k)) < 1e-6;
-}
-
-/** Why a value is not valid for its spec, or null when it is. */
-export function invalidReason(spec: ParamSpec, v: unknown): string | null {
-  switch (spec.type) {
-    case 'range':
-      if (typeof v !== 'number' || !Number.isFinite(v)) return `not a finite number: ${JSON.stringify(v)}`;
-      if (v < spec.min - EPS_PARAM || v > spec.max + EPS_PARAM) return `${v} outside [${spec.min}, ${spec.max}]`;
-      if (!onStep(v, spec.min, spec.step)) return `${v} not on the step ${spec.step}`;
-      return null;
-    case 'select':
-      return typeof v === 'string' && Object.prototype.hasOwnProperty.call(spec.options, v) ? null : `not an option: ${JSON.stringify(v)}`;
-    case 'checkbox':
-      return typeof v === 'boolean' ? null : `not a boolean: ${JSON.stringify(v)}`;
-    case 'points': {
-      if (!Array.isArray(v)) return `not a list: ${JSON.stringify(v)}`;
-      if (v.length < spec.minCount || v.length > spec.maxCount) return `${v.length} points, not ${spec.minCount}–${spec.maxCount}`;
-      for (let i = 0; i < v.length; i++) {
-        const p = v[i] as unknown;
-        if (!Array.isArray(p) || p.length !== spec.axes.length) return `point ${i} is not ${spec.axes.length} numbers`;
-        for (let d = 0; d < p.length; d++) {
-          const c = p[d] as unknown;
-          if (typeof c !== 'number' || !Number.isFinite(c)) return `point ${i} axis ${d} not finite: ${JSON.stringify(c)}`;
-          if (c < spec.min[d] - EPS_PARAM || c > spec.max[d] + EPS_PARAM) return `point ${i} axis ${d} = ${c} outside [${spec.min[d]}, ${spec.max[d]}]`;
-        }
-        if (spec.sortedAxis !== undefined && i > 0 && (p[spec.sortedAxis] as number) < ((v[i - 1] as number[])[spec.sortedAxis] as number)) {
-          return `point ${i} out of order on axis ${spec.sortedAxis}`;
-        }
-      }
-      return null;
-    }
-  }
-}
-
-export function invalidParams(schema: Schema, values: Params): string[] {
-  const out: string[] = [];
-  for (const [k, spec] of Object.entries(schema)) {
-    const why = invalidReason(spec, values[k]);
-    if (why) out.push(`${k}: ${why}`);
-  }
-  for (const k of Object.keys(values)) if (!(k in schema)) out.push(`${k}: not in the schema`);
-  return out;
-}
-
-export function sameValue(a: unknown, b: unknown): boolean {
-  if (typeof a === 'number' && typeof b === 'number') return Math.abs(a - b) <= EPS_PARAM * Math.max(1, Math.abs(a));
-  if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((x, i) => sameValue(x, b[i]));
-  return a === b;
-}
-
-// ---------------------------------------------------------------------------
-// Seeded randomness (mulberry32): the seed is in the test name, so a failure reproduces.
-
-export function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
-/** A stable 32-bit seed from a string (FNV-1a), e.g. per lesson. */
-export function seedOf(s: string): number {
-  let h = 0x811c9dc5;
-  for (let i = 0; i < s.length; i++) h = Math.imul(h ^ s.charCodeAt(i), 16777619);
-  return h >>> 0;
-}
-
-export function pick<T>(r: () => number, list: readonly T[]): T {
-  return list[Math.floor(r() * list.length)];
-}

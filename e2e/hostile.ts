@@ -8,8 +8,12 @@
  * number in range and on the step, an option key, 1/0/true/false/on/off, a
  * point list of the right shape); plain garbage is invalid; anything in between
  * is "unsure" and not asserted on.
+ *
+ * Pure (no Playwright): the Node tests (tests/lessons/, tests/ui/hostile.test.ts)
+ * run thousands of these queries through src/ui/params.ts, the browser suite a
+ * sample of them through the page.
  */
-import { decimals, onStep, pick, rng, type ParamSpec, type Schema } from './helpers';
+import { decimals, onStep, pick, rng, type ParamSpec, type Schema } from './schema';
 
 /** Strings invalid for every parameter type. */
 export const GARBAGE: readonly string[] = [
@@ -163,7 +167,12 @@ function classifyNumber(raw: string, min: number, max: number, step: number): Ve
   const x = Number(s);
   if (DECIMAL.test(s)) {
     if (!Number.isFinite(x) || x < min || x > max) return 'invalid';
-    return onStep(x, min, step) ? 'valid' : 'invalid';
+    // On the step up to round-off is valid, plainly off it invalid; a hair off
+    // (between the page's tolerance and ours) is a rounding choice: unsure.
+    const k = (x - min) / step;
+    const off = Math.abs(min + Math.round(k) * step - x);
+    if (off <= 1e-12 * Math.max(1, Math.abs(x))) return 'valid';
+    return onStep(x, min, step) ? 'unsure' : 'invalid';
   }
   if (Number.isNaN(x) || !Number.isFinite(x)) return 'invalid';
   return 'unsure'; // e.g. 0x10: Number() reads it, a strict parser does not
@@ -217,6 +226,10 @@ export interface Expectation {
   notice: boolean;
   /** The page must show no notice (everything was plainly valid). */
   quiet: boolean;
+  /** A lesson parameter (an unknown, repeated or invalid key) must give a notice: parseQuery's part. */
+  paramNotice: boolean;
+  /** The embed asks for a figure the lesson does not have: the page's part. */
+  figureNotice: boolean;
   /** Values the page must have taken exactly as given. */
   values: Record<string, unknown>;
   embed: boolean;
@@ -249,8 +262,10 @@ export function expectationFor(schema: Schema, figures: readonly string[], searc
   const embedRaw = q.get('embed');
   const embed = embedRaw === '1' || embedRaw === 'true';
   const figure = q.get('figure');
-  if (embed && figure !== null && !figures.includes(figure)) reasons.push(`unknown figure ${JSON.stringify(figure.slice(0, 30))}`);
-  return { notice: reasons.length > 0, quiet: reasons.length === 0 && !unsure, values, embed, reasons };
+  const paramNotice = reasons.length > 0;
+  const figureNotice = embed && figure !== null && !figures.includes(figure);
+  if (figureNotice && figure !== null) reasons.push(`unknown figure ${JSON.stringify(figure.slice(0, 30))}`);
+  return { notice: reasons.length > 0, quiet: reasons.length === 0 && !unsure, paramNotice, figureNotice, values, embed, reasons };
 }
 
 /**
@@ -328,4 +343,53 @@ export function hostileQueries(schema: Schema, figures: readonly string[], seed:
     out.push(`?${parts.join('&')}`);
   }
   return out.slice(0, count);
+}
+
+/** location.search for a query string, as the browser normalizes it (the WHATWG URL parser, as in a page). */
+export function searchOf(query: string): string {
+  return new URL(`http://localhost/lessons/x/${query}`).search;
+}
+
+/** The kinds of hostile URL the browser sample must contain, one query each. */
+export const SAMPLE_KINDS = [
+  'parser stress',
+  'embed of a figure that does not exist',
+  'embed of a real figure, plus an unknown key',
+  'a plainly valid link',
+  'unencoded markup',
+  'garbage value',
+  'repeated key',
+  'huge number',
+] as const;
+
+/**
+ * A few hostile queries that prove the page wires the URL rules up: one of
+ * each kind in SAMPLE_KINDS, taken from hostileQueries (so they are the same
+ * strings the Node tests check by the thousand). Deterministic for a seed.
+ */
+export function sampleQueries(schema: Schema, figures: readonly string[], seed: number): { kind: (typeof SAMPLE_KINDS)[number]; query: string }[] {
+  const all = hostileQueries(schema, figures, seed, 400);
+  const r = rng(seed ^ 0x5eed);
+  const keys = Object.keys(schema);
+  const exp = (q: string) => expectationFor(schema, figures, searchOf(q));
+  const isKey = (q: string, test: (k: string, v: string) => boolean) => [...new URLSearchParams(searchOf(q))].some(([k, v]) => keys.includes(k) && test(k, v));
+  const is: Record<(typeof SAMPLE_KINDS)[number], (q: string) => boolean> = {
+    'parser stress': (q) => RAW_QUERIES.includes(q) && q.includes('%'),
+    'embed of a figure that does not exist': (q) => exp(q).figureNotice && /%3C|</i.test(q),
+    'embed of a real figure, plus an unknown key': (q) => {
+      const s = new URLSearchParams(searchOf(q));
+      return exp(q).embed && figures.includes(s.get('figure') ?? '') && exp(q).paramNotice;
+    },
+    'a plainly valid link': (q) => exp(q).quiet && Object.keys(exp(q).values).length > 1,
+    'unencoded markup': (q) => /[<>"]/.test(q) && isKey(q, () => true),
+    'garbage value': (q) => isKey(q, (_, v) => GARBAGE.includes(v) && v.length > 3),
+    'repeated key': (q) => /repeated key/.test(exp(q).reasons.join()),
+    'huge number': (q) => isKey(q, (_, v) => HUGE.includes(v)),
+  };
+  const out: { kind: (typeof SAMPLE_KINDS)[number]; query: string }[] = [];
+  for (const kind of SAMPLE_KINDS) {
+    const matches = all.filter((q) => is[kind](q) && !out.some((o) => o.query === q));
+    if (matches.length) out.push({ kind, query: pick(r, matches) });
+  }
+  return out;
 }
