@@ -49,8 +49,7 @@ const MIN_REMOUNTS = 5;
 const remountsFor = (l: E2ELesson) => Math.max(MIN_REMOUNTS, Math.ceil(LEAK_CONTEXTS / Math.max(1, l.figures.length)));
 
 async function axe(page: Page, what: string): Promise<void> {
-  // @axe-core/playwright may type against another playwright-core version than @playwright/test.
-  const result = await new AxeBuilder({ page } as unknown as ConstructorParameters<typeof AxeBuilder>[0]).withTags(AXE_TAGS).analyze();
+  const result = await new AxeBuilder({ page }).withTags(AXE_TAGS).analyze();
   const report = result.violations
     .map(
       (v) =>
