@@ -5,7 +5,7 @@
  * multiplicative; the three terms of q p q̄ add up to the rotated point.
  */
 import type { Page } from '@playwright/test';
-import { expect, frame, hashes, openLesson, test } from './helpers';
+import { expect, frame, hashes, openLesson, reveal, test } from './helpers';
 
 const PAGE = 'lessons/quaternions/';
 
@@ -37,17 +37,28 @@ function numbers(text: string): number[] {
 }
 
 test.describe('quaternions: matrix → quaternion', () => {
-  test('half-turn about y: the slides’ method divides by x = 0 and is flagged; Shepperd’s is right', async ({ page }) => {
+  // One page for the half-turn about y: the readouts, then the picture without the slides’ result.
+  test('half-turn about y: the slides’ method divides by x = 0 and is flagged, Shepperd’s is right, and the figure shows it', async ({ page }) => {
     await openLesson(page, `${PAGE}?convAxis=y&convAngle=180`);
-    const r = await readouts(page, 'convert');
-    expect(r['slides’ method'].value).toBe('division by zero: x = 0');
-    expect(r['slides’ method'].emphasis).toBe(true);
-    expect(r['slides'].value).toContain('NaN');
-    expect(r['slides'].emphasis).toBe(true);
-    expect(r['Shepperd’s method'].value).toBe('correct');
-    expect(r['Shepperd’s method'].emphasis).toBe(false);
-    expect(numbers(r['Shepperd'].value)).toEqual([0, 0, 1, 0]);
-    expect(r['Shepperd divides by'].value).toBe('4y² = 4.000');
+    await test.step('half-turn about y: the slides’ method divides by x = 0 and is flagged; Shepperd’s is right', async () => {
+      const r = await readouts(page, 'convert');
+      expect(r['slides’ method'].value).toBe('division by zero: x = 0');
+      expect(r['slides’ method'].emphasis).toBe(true);
+      expect(r['slides'].value).toContain('NaN');
+      expect(r['slides'].emphasis).toBe(true);
+      expect(r['Shepperd’s method'].value).toBe('correct');
+      expect(r['Shepperd’s method'].emphasis).toBe(false);
+      expect(numbers(r['Shepperd'].value)).toEqual([0, 0, 1, 0]);
+      expect(r['Shepperd divides by'].value).toBe('4y² = 4.000');
+    });
+
+    await test.step('the figure draws differently when the slides’ result is missing', async () => {
+      await reveal(page, 'convert');
+      const broken = (await hashes(page)).convert;
+      await set(page, { convAxis: 'x' });
+      const working = (await hashes(page)).convert;
+      expect(broken).not.toBe(working);
+    });
   });
 
   test('half-turns about z and (0, 1, 1) fail the same way; about x the fallback works', async ({ page }) => {
@@ -79,14 +90,6 @@ test.describe('quaternions: matrix → quaternion', () => {
       expect(r['slides’ method'].emphasis, `${angle}°`).toBe(false);
       expect(r['slides’ method'].value, `${angle}°`).toBe('correct');
     }
-  });
-
-  test('the figure draws differently when the slides’ result is missing', async ({ page }) => {
-    await openLesson(page, `${PAGE}?convAxis=y&convAngle=180`);
-    const broken = (await hashes(page)).convert;
-    await set(page, { convAxis: 'x' });
-    const working = (await hashes(page)).convert;
-    expect(broken).not.toBe(working);
   });
 });
 

@@ -5,7 +5,7 @@
  * for q0 ≈ q1, the antipodal case without the flip).
  */
 import type { Page } from '@playwright/test';
-import { expect, frame, hashes, openLesson, params, test } from './helpers';
+import { expect, frame, hashes, openLesson, params, resetToDefaults, reveal, test } from './helpers';
 
 const URL = 'lessons/slerp/';
 
@@ -74,42 +74,46 @@ test.describe('lesson slerp', () => {
     expect(Number(await readout(page, 'arc', '|lerp q(t)|'))).toBeCloseTo(1, 3);
   });
 
-  test('the branch readout: great arc, the nlerp fallback when q0 ≈ q1, the antipodal case', async ({ page }) => {
+  // One page without a query for both: the second starts from the defaults again.
+  test('the method checkboxes and the branch readout, on the default page', async ({ page }) => {
     await openLesson(page, URL);
-    const branch = () => readout(page, 'cover', 'slerp branch');
-    const emphasised = () => page.locator('figure[data-figure="cover"] .readout.emphasis').count();
-    expect(await branch()).toBe('great arc');
-    expect(await emphasised()).toBe(0);
-    for (const angle of [0, 0.1]) {
-      await set(page, { angle });
-      expect(await branch(), `rotation ${angle}°`).toBe('nearly parallel: nlerp fallback');
-      expect(await readout(page, 'arc', 'slerp branch')).toBe('nearly parallel: nlerp fallback');
-      expect(await emphasised()).toBe(1);
-    }
-    // Just above the threshold (ω ≈ 0.081°, rotations of about 0.16°) the formula is used.
-    await set(page, { angle: 0.2 });
-    expect(await branch()).toBe('great arc');
-    // A full turn is the identity: with the flip it falls back too; without it, q1 = −q0.
-    await set(page, { angle: 360 });
-    expect(await branch()).toBe('nearly parallel: nlerp fallback');
-    await set(page, { shortestPath: false });
-    expect(await branch()).toContain('antipodal: arc not unique');
-    await set(page, { angle: 359.9 });
-    expect(await branch()).toContain('nearly antipodal');
-  });
+    await test.step('each method checkbox hides its object and samples; all off still draws the circle', async () => {
+      await reveal(page, 'arc');
+      const base = (await hashes(page)).arc;
+      const seen = new Set([base]);
+      for (const name of ['showLerp', 'showNlerp', 'showSlerp']) {
+        await set(page, { showLerp: true, showNlerp: true, showSlerp: true, [name]: false });
+        const h = (await hashes(page)).arc;
+        expect(seen.has(h), `${name} off gives a picture of its own`).toBe(false);
+        seen.add(h);
+      }
+      await set(page, { showLerp: false, showNlerp: false, showSlerp: false });
+      const snap = await page.evaluate(() => window.__lesson!.snapshot().arc);
+      expect(snap.nonBackground).toBeGreaterThan(0.01);
+    });
 
-  test('each method checkbox hides its object and samples; all off still draws the circle', async ({ page }) => {
-    await openLesson(page, URL);
-    const base = (await hashes(page)).arc;
-    const seen = new Set([base]);
-    for (const name of ['showLerp', 'showNlerp', 'showSlerp']) {
-      await set(page, { showLerp: true, showNlerp: true, showSlerp: true, [name]: false });
-      const h = (await hashes(page)).arc;
-      expect(seen.has(h), `${name} off gives a picture of its own`).toBe(false);
-      seen.add(h);
-    }
-    await set(page, { showLerp: false, showNlerp: false, showSlerp: false });
-    const snap = await page.evaluate(() => window.__lesson!.snapshot().arc);
-    expect(snap.nonBackground).toBeGreaterThan(0.01);
+    await test.step('the branch readout: great arc, the nlerp fallback when q0 ≈ q1, the antipodal case', async () => {
+      await resetToDefaults(page);
+      const branch = () => readout(page, 'cover', 'slerp branch');
+      const emphasised = () => page.locator('figure[data-figure="cover"] .readout.emphasis').count();
+      expect(await branch()).toBe('great arc');
+      expect(await emphasised()).toBe(0);
+      for (const angle of [0, 0.1]) {
+        await set(page, { angle });
+        expect(await branch(), `rotation ${angle}°`).toBe('nearly parallel: nlerp fallback');
+        expect(await readout(page, 'arc', 'slerp branch')).toBe('nearly parallel: nlerp fallback');
+        expect(await emphasised()).toBe(1);
+      }
+      // Just above the threshold (ω ≈ 0.081°, rotations of about 0.16°) the formula is used.
+      await set(page, { angle: 0.2 });
+      expect(await branch()).toBe('great arc');
+      // A full turn is the identity: with the flip it falls back too; without it, q1 = −q0.
+      await set(page, { angle: 360 });
+      expect(await branch()).toBe('nearly parallel: nlerp fallback');
+      await set(page, { shortestPath: false });
+      expect(await branch()).toContain('antipodal: arc not unique');
+      await set(page, { angle: 359.9 });
+      expect(await branch()).toContain('nearly antipodal');
+    });
   });
 });

@@ -3,7 +3,9 @@
  * wiring of the four figures. The math is in src/core/quaternion.ts.
  */
 import { angleBetween, fromAxisAngle, inverse, multiply, norm, rotatePoint, rotationTerms } from '../../src/core/quaternion';
+import { DEG } from '../../src/core/angles';
 import { defineLesson } from '../../src/ui/lesson';
+import { angleParam, azimuthParam, elevationParam } from '../../src/ui/param-builders';
 import type { ParamValues } from '../../src/ui/params';
 import {
   AXIS_LABELS,
@@ -12,7 +14,6 @@ import {
   COMPONENT_NAMES,
   Conversion,
   CONVERT_AXIS_LABELS,
-  DEG,
   num,
   POINT,
   Products,
@@ -27,13 +28,14 @@ import { createRotateScene } from './scene-rotate';
 
 const params = {
   q1Axis: { type: 'select', label: 'Axis of q1', options: AXIS_LABELS, default: 'x' },
-  q1Angle: { type: 'range', label: 'Angle of q1', min: 0, max: 360, step: 1, default: 90, unit: '°' },
+  q1Angle: angleParam('Angle of q1', 90, { min: 0, max: 360 }),
   q1Length: { type: 'range', label: 'Length |q1|', min: 0.5, max: 2, step: 0.05, default: 1, unit: '' },
   q2Axis: { type: 'select', label: 'Axis of q2', options: AXIS_LABELS, default: 'y' },
-  q2Angle: { type: 'range', label: 'Angle of q2', min: 0, max: 360, step: 1, default: 90, unit: '°' },
-  angle: { type: 'range', label: 'Rotation angle θ', min: 0, max: 360, step: 1, default: 120, unit: '°' },
-  axisAz: { type: 'range', label: 'Axis azimuth', min: -180, max: 180, step: 1, default: 30, unit: '°' },
-  axisEl: { type: 'range', label: 'Axis elevation', min: -90, max: 90, step: 1, default: 55, unit: '°' },
+  q2Angle: angleParam('Angle of q2', 90, { min: 0, max: 360 }),
+  angle: angleParam('Rotation angle θ', 120, { min: 0, max: 360 }),
+  // The course's azimuth (from +z towards +x): 120° is the axis the lesson always drew.
+  axisAz: azimuthParam('Axis azimuth', 120),
+  axisEl: elevationParam('Axis elevation', 55),
   progress: {
     type: 'range',
     label: 'Progress (step 1, then step 2)',
@@ -44,10 +46,10 @@ const params = {
     unit: '',
   },
   convAxis: { type: 'select', label: 'Rotation axis', options: CONVERT_AXIS_LABELS, default: 'y' },
-  convAngle: { type: 'range', label: 'Rotation angle', min: 0, max: 360, step: 1, default: 180, unit: '°' },
+  convAngle: angleParam('Rotation angle', 180, { min: 0, max: 360 }),
 } as const;
 
-type P = ParamValues<typeof params>;
+export type Params = ParamValues<typeof params>;
 
 // Buffers of the readouts, allocated once: the page recomputes every readout on each tick while Play runs.
 const products = new Products();
@@ -84,7 +86,7 @@ export default defineLesson({
         'Two copies of an object with a nose, a fin and a wing. The left one is rotated by the product q1·q2, the right one by q2·q1, each with the axis of its rotation drawn. Below, bars show the four components s, x, y, z of q1, q2, q1·q2 and q2·q1.',
       controls: ['q1Axis', 'q1Angle', 'q1Length', 'q2Axis', 'q2Angle'],
       scene: createProductScene,
-      readouts: (p: P) => {
+      readouts: (p: Params) => {
         const pr = products.update(p);
         const inv = inverse(buf.inv, pr.q1);
         const check = multiply(buf.check, pr.q1, inv);
@@ -107,7 +109,7 @@ export default defineLesson({
         'A point p, a rotation axis n through the origin and the rotated point p′. Three arrows placed tip to tail from the origin, the terms (s² − v·v) p, 2 v (v·p) and 2 s (v × p), add up to p′. A circle shows the path of p about the axis and an arc the part this rotation sweeps.',
       controls: ['angle', 'axisAz', 'axisEl'],
       scene: createRotateScene,
-      readouts: (p: P) => {
+      readouts: (p: Params) => {
         const n = axisFromAngles(buf.n, p.axisAz, p.axisEl);
         const q = fromAxisAngle(buf.q, n, p.angle * DEG);
         const { a, b, c } = buf;
@@ -130,7 +132,7 @@ export default defineLesson({
         'Two copies of an object start from the same pose. The left one turns by q1 about its world axis and then by q2 about its world axis, ending at q2·q1; the right one does q2 first, then q1, ending at q1·q2. Faint ghosts show the start and the pose after the first step, and the path of the nose is traced.',
       controls: ['q1Axis', 'q1Angle', 'q2Axis', 'q2Angle', 'progress'],
       scene: createComposeScene,
-      readouts: (p: P) => {
+      readouts: (p: Params) => {
         const q1 = axisAngleQuat(buf.q1, p.q1Axis, p.q1Angle);
         const q2 = axisAngleQuat(buf.q2, p.q2Axis, p.q2Angle);
         const q21 = multiply(buf.q21, q2, q1);
@@ -148,7 +150,7 @@ export default defineLesson({
         'A rotation q is turned into its matrix and back into a quaternion twice. Left, Shepperd’s method, which divides by the largest of four candidates; right, the slides’ method, which divides by s, or by x when s is near zero. Each view shows the input as a ghost and the result as a solid object; a result that is not finite cannot be drawn and the ghost turns red. Below, the matrix and the four candidates.',
       controls: ['convAxis', 'convAngle'],
       scene: createConvertScene,
-      readouts: (p: P) => {
+      readouts: (p: Params) => {
         const c = conversion.update(p);
         const k = c.pick;
         const slidesBad = c.status !== 'ok';

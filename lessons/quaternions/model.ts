@@ -6,6 +6,7 @@
  * Memory layout is the core's [x, y, z, w]; the prose and the readouts write
  * a quaternion as the slides do, (s; x, y, z) with s = w.
  */
+import { DEG, directionFromAzimuthElevation } from '../../src/core/angles';
 import {
   angleBetween,
   equalsRotation,
@@ -19,8 +20,8 @@ import {
   SLIDES_NEAR_ZERO_S,
   toMat3,
 } from '../../src/core/quaternion';
-
-export const DEG = Math.PI / 180;
+import { formatNumber, formatTuple } from '../../src/ui/format';
+import type { Params } from './lesson';
 
 /** Axes the playground's selects offer (not unit length: fromAxisAngle normalizes). */
 export const AXES: Readonly<Record<string, readonly number[]>> = {
@@ -62,13 +63,7 @@ export const CONVERT_AXIS_LABELS = {
 /** A point rotated in the "rotating a point" figure (fixed: the axis moves instead). */
 export const POINT: readonly number[] = [1.25, 0.15, 0.55];
 
-export interface ProductParams {
-  q1Axis: string;
-  q1Angle: number;
-  q1Length: number;
-  q2Axis: string;
-  q2Angle: number;
-}
+export type ProductParams = Pick<Params, 'q1Axis' | 'q1Angle' | 'q1Length' | 'q2Axis' | 'q2Angle'>;
 
 /** Unit quaternion of `angleDeg` degrees about the named axis. */
 export function axisAngleQuat(out: Float64Array, axis: string, angleDeg: number): Float64Array {
@@ -99,25 +94,15 @@ export class Products {
   }
 }
 
-export interface RotateParams {
-  angle: number;
-  axisAz: number;
-  axisEl: number;
-}
-
-/** Unit rotation axis from azimuth (about y, from +x towards −z) and elevation: never zero. */
+/**
+ * Unit rotation axis from azimuth and elevation in degrees, in the course's
+ * convention (src/core/angles.ts: azimuth about +y from +z towards +x): never zero.
+ */
 export function axisFromAngles(out: Float64Array, azDeg: number, elDeg: number): Float64Array {
-  const az = azDeg * DEG, el = elDeg * DEG;
-  out[0] = Math.cos(el) * Math.cos(az);
-  out[1] = Math.sin(el);
-  out[2] = -Math.cos(el) * Math.sin(az);
-  return out;
+  return directionFromAzimuthElevation(out, azDeg * DEG, elDeg * DEG);
 }
 
-export interface ConvertParams {
-  convAxis: string;
-  convAngle: number;
-}
+export type ConvertParams = Pick<Params, 'convAxis' | 'convAngle'>;
 
 export type SlidesStatus = 'ok' | 'nonfinite' | 'wrong';
 
@@ -190,13 +175,12 @@ export class Conversion {
 
 // ---------------------------------------------------------------- formatting
 
-/** A number for a readout: fixed digits, no "−0.000", and NaN / ±∞ spelled out. */
+/**
+ * A number for a readout (src/ui/format.ts), except that NaN is written
+ * "NaN": the lesson names the slides' NaN, and the reader should see it.
+ */
 export function num(x: number, digits = 3): string {
-  if (Number.isNaN(x)) return 'NaN';
-  if (x === Infinity) return '∞';
-  if (x === -Infinity) return '−∞';
-  const r = x.toFixed(digits);
-  return Number(r) === 0 ? (0).toFixed(digits) : r.replace('-', '−');
+  return Number.isNaN(x) ? 'NaN' : formatNumber(x, digits);
 }
 
 /** A quaternion stored [x, y, z, w] written the slides' way, (s; x, y, z). */
@@ -204,8 +188,6 @@ export function quat(q: ArrayLike<number>, digits = 3): string {
   return `(${num(q[3], digits)}; ${num(q[0], digits)}, ${num(q[1], digits)}, ${num(q[2], digits)})`;
 }
 
-export function vec(v: ArrayLike<number>, digits = 2): string {
-  return `(${num(v[0], digits)}, ${num(v[1], digits)}, ${num(v[2], digits)})`;
-}
+export const vec = (v: ArrayLike<number>, digits = 2): string => formatTuple(v, digits);
 
 export const COMPONENT_NAMES = ['x', 'y', 'z', 's'] as const;

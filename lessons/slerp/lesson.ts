@@ -5,18 +5,21 @@
 import { dot } from '../../src/core/quaternion';
 import { angleTurned, angularSpeed, quatNormAt, slerpBranch, slerpOmega, type InterpolationMethod } from '../../src/core/slerp';
 import { css } from '../../src/render/theme';
+import { DEG } from '../../src/core/angles';
+import { formatNumber } from '../../src/ui/format';
 import { defineLesson, type PlotSeries } from '../../src/ui/lesson';
+import { angleParam, azimuthParam, elevationParam, timeParam } from '../../src/ui/param-builders';
 import type { ParamValues } from '../../src/ui/params';
-import { BRANCH_TEXT, DEG, deg, endpoints, METHOD_COLOR, START_OPTIONS } from './model';
+import { BRANCH_TEXT, deg, endpoints, METHOD_COLOR, START_OPTIONS } from './model';
 import { createArcScene } from './scene-arc';
 import { createCompareScene } from './scene-compare';
 import { createCoverScene } from './scene-cover';
 
 const params = {
-  t: { type: 'range', label: 'Time t', min: 0, max: 1, step: 0.001, default: 0.3, digits: 2 },
-  angle: { type: 'range', label: 'Rotation from q₀ to q₁', min: 0, max: 360, step: 0.1, default: 170, unit: '°', digits: 1 },
-  axisAz: { type: 'range', label: 'Axis azimuth', min: -180, max: 180, step: 1, default: 35, unit: '°' },
-  axisEl: { type: 'range', label: 'Axis elevation', min: -90, max: 90, step: 1, default: 50, unit: '°' },
+  t: timeParam('Time t', 0.3),
+  angle: angleParam('Rotation from q₀ to q₁', 170, { min: 0, max: 360, step: 0.1, digits: 1 }),
+  axisAz: azimuthParam('Axis azimuth', 35),
+  axisEl: elevationParam('Axis elevation', 50),
   start: { type: 'select', label: 'Start orientation q₀', options: START_OPTIONS, default: 'identity' },
   shortestPath: { type: 'checkbox', label: 'Shortest path (use −q₁ when q₀·q₁ < 0)', default: true },
   showLerp: { type: 'checkbox', label: 'Show lerp', default: true },
@@ -24,13 +27,13 @@ const params = {
   showSlerp: { type: 'checkbox', label: 'Show slerp', default: true },
 } as const;
 
-type P = ParamValues<typeof params>;
+export type Params = ParamValues<typeof params>;
 
 const PLOT_SAMPLES = 201;
 const tAxis = Float64Array.from({ length: PLOT_SAMPLES }, (_, i) => i / (PLOT_SAMPLES - 1));
 
 /** The keyframes of the current state (fresh arrays: plots and readouts run outside the frame loop). */
-function keys(p: P) {
+function keys(p: Params) {
   const q0 = new Float64Array(4);
   const q1 = new Float64Array(4);
   endpoints(q0, q1, p);
@@ -47,15 +50,13 @@ const plotSeries: PlotSeries[] = PLOT_ORDER.map((m) => ({ label: m, color: css(M
  * never finish on a range that small. Rounded, the curve is exactly flat.
  */
 const PLOT_DECIMALS = 1e4;
-function curves(p: P, f: (m: InterpolationMethod, q0: Float64Array, q1: Float64Array, t: number) => number) {
+function curves(p: Params, f: (m: InterpolationMethod, q0: Float64Array, q1: Float64Array, t: number) => number) {
   const { q0, q1 } = keys(p);
   return {
     x: tAxis,
     y: PLOT_ORDER.map((m) => tAxis.map((t) => Math.round(f(m, q0, q1, t) * PLOT_DECIMALS) / PLOT_DECIMALS)),
   };
 }
-
-const fmt = (x: number, d = 2) => x.toFixed(d);
 
 export default defineLesson({
   id: 'slerp',
@@ -75,7 +76,7 @@ export default defineLesson({
         return [
           { label: 'ω = arccos(q₀·q₁)', value: deg(omega) },
           { label: 'rotation 2ω', value: deg(2 * omega) },
-          { label: '|lerp q(t)|', value: fmt(quatNormAt('lerp', q0, q1, p.t, p.shortestPath), 3) },
+          { label: '|lerp q(t)|', value: formatNumber(quatNormAt('lerp', q0, q1, p.t, p.shortestPath), 3) },
           { label: 'slerp branch', value: BRANCH_TEXT[branch], emphasis: branch !== 'great-arc' },
         ];
       },
@@ -126,7 +127,7 @@ export default defineLesson({
           cursor: (p) => p.t,
           summary: (p) => {
             const { q0, q1 } = keys(p);
-            return `lerp's quaternion shrinks to ${fmt(quatNormAt('lerp', q0, q1, 0.5, p.shortestPath), 3)} at t = 0.5 (cos ω/2); nlerp's and slerp's stay at 1.`;
+            return `lerp's quaternion shrinks to ${formatNumber(quatNormAt('lerp', q0, q1, 0.5, p.shortestPath), 3)} at t = 0.5 (cos ω/2); nlerp's and slerp's stay at 1.`;
           },
         },
       ],
@@ -137,7 +138,7 @@ export default defineLesson({
           { label: 'slerp turns in all (2ω)', value: deg(2 * slerpOmega(q0, q1, sp)) },
           { label: 'slerp: angle from q₀', value: deg(angleTurned('slerp', q0, q1, p.t, sp)) },
           { label: 'nlerp: angle from q₀', value: deg(angleTurned('nlerp', q0, q1, p.t, sp)) },
-          { label: '|lerp q(t)|', value: fmt(quatNormAt('lerp', q0, q1, p.t, sp), 3) },
+          { label: '|lerp q(t)|', value: formatNumber(quatNormAt('lerp', q0, q1, p.t, sp), 3) },
         ];
       },
     },
@@ -152,7 +153,7 @@ export default defineLesson({
         const d = dot(q0, q1);
         const branch = slerpBranch(q0, q1, p.shortestPath);
         return [
-          { label: 'q₀·q₁', value: fmt(d, 4) },
+          { label: 'q₀·q₁', value: formatNumber(d, 4) },
           { label: 'slerp heads for', value: p.shortestPath && d < 0 ? '−q₁ (flipped)' : 'q₁' },
           { label: 'ω used', value: deg(slerpOmega(q0, q1, p.shortestPath), 2) },
           { label: 'slerp branch', value: BRANCH_TEXT[branch], emphasis: branch !== 'great-arc' },

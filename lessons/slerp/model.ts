@@ -3,11 +3,12 @@
  * and the pieces the three scenes share (colours, names, the branch text).
  * The math itself is in src/core/slerp.ts and src/core/quaternion.ts.
  */
+import { DEG, directionFromAzimuthElevation } from '../../src/core/angles';
 import { fromAxisAngle, identity, multiply, type Quat } from '../../src/core/quaternion';
 import type { InterpolationMethod, SlerpBranch } from '../../src/core/slerp';
 import { palette } from '../../src/render/theme';
-
-export const DEG = Math.PI / 180;
+import { formatAngle } from '../../src/ui/format';
+import type { Params } from './lesson';
 
 /** Equal steps of t drawn as samples: t = k / (SAMPLES − 1). */
 export const SAMPLES = 11;
@@ -33,21 +34,11 @@ export const START_OPTIONS = {
   x180: 'half turn about x',
 } as const;
 
-export interface EndParams {
-  angle: number;
-  axisAz: number;
-  axisEl: number;
-  start: string;
-}
+export type EndParams = Pick<Params, 'angle' | 'axisAz' | 'axisEl' | 'start'>;
 
-/** Unit rotation axis from azimuth (about y, measured from +z towards +x) and elevation (degrees). */
+/** Unit rotation axis from the azimuth and elevation in degrees (the course's convention, src/core/angles.ts). */
 export function axisOf(out: Float64Array | number[], p: Pick<EndParams, 'axisAz' | 'axisEl'>): Float64Array | number[] {
-  const az = p.axisAz * DEG;
-  const el = p.axisEl * DEG;
-  out[0] = Math.cos(el) * Math.sin(az);
-  out[1] = Math.sin(el);
-  out[2] = Math.cos(el) * Math.cos(az);
-  return out;
+  return directionFromAzimuthElevation(out, p.axisAz * DEG, p.axisEl * DEG);
 }
 
 const X = [1, 0, 0];
@@ -80,4 +71,5 @@ export const BRANCH_TEXT: Readonly<Record<SlerpBranch, string>> = {
   antipodal: 'antipodal: arc not unique, turns about local z',
 };
 
-export const deg = (rad: number, digits = 1) => `${(rad / DEG).toFixed(digits)}°`;
+/** An angle given in radians, shown in degrees ("85.0°"). */
+export const deg = (rad: number, digits = 1) => formatAngle(rad, digits);
