@@ -5,7 +5,9 @@
 import { angleBetween, fromAxisAngle, inverse, multiply, norm, rotatePoint, rotationTerms } from '../../src/core/quaternion';
 import { DEG } from '../../src/core/angles';
 import { defineLesson } from '../../src/ui/lesson';
-import { angleParam, azimuthParam, elevationParam } from '../../src/ui/param-builders';
+import { angleParam, azimuthParam, elevationParam, seedParam, simTimeParam } from '../../src/ui/param-builders';
+import { formatNumber } from '../../src/ui/format';
+import { css, palette } from '../../src/render/theme';
 import type { ParamValues } from '../../src/ui/params';
 import {
   AXIS_LABELS,
@@ -25,6 +27,11 @@ import { createComposeScene } from './scene-compose';
 import { createConvertScene } from './scene-convert';
 import { createProductScene } from './scene-product';
 import { createRotateScene } from './scene-rotate';
+import { createSpinScene } from './scene-spin';
+import { spinErrorDegrees, spinErrorHistory, spinGrowth, spinStateAt } from './spin-model';
+
+/** Length of the spin figure's run, seconds. */
+const SPIN_SECONDS = 20;
 
 const params = {
   q1Axis: { type: 'select', label: 'Axis of q1', options: AXIS_LABELS, default: 'x' },
@@ -47,6 +54,16 @@ const params = {
   },
   convAxis: { type: 'select', label: 'Rotation axis', options: CONVERT_AXIS_LABELS, default: 'y' },
   convAngle: angleParam('Rotation angle', 180, { min: 0, max: 360 }),
+  spinTime: simTimeParam('Simulation time', SPIN_SECONDS),
+  spinRate: { type: 'range', label: 'Spin rate |ω|', min: 0, max: 720, step: 1, default: 180, unit: '°/s' },
+  spinSteps: {
+    type: 'select',
+    label: 'Steps per second (1/dt)',
+    options: { '60': '60 steps a second', '20': '20 steps a second', '10': '10 steps a second', '4': '4 steps a second' },
+    default: '10',
+  },
+  spinNoise: { type: 'range', label: 'Gyroscope noise (per axis, per step)', min: 0, max: 90, step: 1, default: 0, unit: '°/s' },
+  spinSeed: seedParam('Noise seed', 7),
 } as const;
 
 export type Params = ParamValues<typeof params>;
@@ -164,6 +181,37 @@ export default defineLesson({
           { label: 'slides’ method', value: verdict, emphasis: slidesBad },
         ];
       },
+    },
+    spin: {
+      title: 'Integrating a spin, one time step at a time',
+      description:
+        'Three copies of an object spin about the same tilted axis. Left, the true orientation, the exact rotation by the rate times the time. Middle, an integrator that adds half of omega times q times dt to q each step and never normalises: the quaternion grows and the object, rotated by the sandwich, grows with it. Right, the same steps normalised after each one: the size stays, but each step turns a little less than it should, so it lags the truth. With gyroscope noise, both integrators see the true rate plus seeded random noise and drift away from the truth. A plot shows the angle between the integrated and the true orientation against time.',
+      controls: ['spinTime', 'spinRate', 'spinSteps', 'spinNoise', 'spinSeed'],
+      clock: { param: 'spinTime', duration: SPIN_SECONDS },
+      scene: createSpinScene,
+      readouts: (p: Params) => {
+        const s = spinStateAt(p);
+        return [
+          { label: 'step n = round(t / dt)', value: String(Math.round(p.spinTime * Number(p.spinSteps))) },
+          { label: 'size |q|² (never normalised)', value: formatNumber(spinGrowth(s), 3), emphasis: spinGrowth(s) > 1.5 },
+          { label: 'angle from the truth', value: `${formatNumber(spinErrorDegrees(s), 2)}°` },
+        ];
+      },
+      plots: [
+        {
+          id: 'spin-error',
+          title: 'Angle between the integrated and the true orientation',
+          x: { label: 'time', unit: 's' },
+          y: { label: 'error', unit: '°' },
+          series: [{ label: 'integrated (both)', color: css(palette.vermillion) }],
+          data: (p) => spinErrorHistory(p, SPIN_SECONDS),
+          cursor: (p) => p.spinTime,
+          summary: (_, d) => {
+            const last = d.y[0][d.y[0].length - 1];
+            return `After ${SPIN_SECONDS} s the integrated orientation is ${formatNumber(last, 1)}° from the truth.`;
+          },
+        },
+      ],
     },
   },
 });
