@@ -40,16 +40,23 @@ import { lessons, type E2ELesson } from './lessons';
 
 const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'];
 /**
- * Remounts per lesson: enough that the figures' contexts, had they leaked,
- * would pass Chromium's limit of 16 live WebGL contexts and log its warning
- * (the memory check catches smaller leaks at any count).
+ * Remounts in the leak check. Each must free its WebGL context
+ * (forceContextLoss): the test checks every disposed canvas's context is lost,
+ * which catches a leak at once, without piling up the ~16 live contexts it
+ * takes before Chromium warns.
  */
-const LEAK_CONTEXTS = 17;
-const MIN_REMOUNTS = 5;
-const remountsFor = (l: E2ELesson) => Math.max(MIN_REMOUNTS, Math.ceil(LEAK_CONTEXTS / Math.max(1, l.figures.length)));
+const REMOUNTS = 2;
+const remountsFor = (_: E2ELesson) => REMOUNTS;
 
-async function axe(page: Page, what: string): Promise<void> {
-  const result = await new AxeBuilder({ page }).withTags(AXE_TAGS).analyze();
+/**
+ * axe over the WCAG 2.2 AA rules. `skipMath` leaves the MathML out: checking
+ * its every <mi> and <mo> is most of axe's time on a lesson page (colour
+ * contrast above all), and temml writes it with one shared style for every
+ * lesson, so the first lesson's page checks it and the others skip it.
+ */
+async function axe(page: Page, what: string, { skipMath = false } = {}): Promise<void> {
+  const builder = new AxeBuilder({ page }).withTags(AXE_TAGS);
+  const result = await (skipMath ? builder.exclude('math') : builder).analyze();
   const report = result.violations
     .map(
       (v) =>
@@ -153,7 +160,7 @@ for (const lesson of lessons) {
         guard.expectClean(lesson.slug);
       });
 
-      await test.step('axe: the lesson page', () => axe(page, `lessons/${lesson.slug}/`));
+      await test.step('axe: the lesson page', () => axe(page, `lessons/${lesson.slug}/`, { skipMath: lesson !== lessons[0] }));
 
       await test.step('context loss and restore: a notice, then the same pixels', async () => {
         const before = await hashes(page);
@@ -180,7 +187,19 @@ for (const lesson of lessons) {
       await test.step(`${remounts} remounts (${remounts * lesson.figures.length} contexts): no context warnings, no leaks, same pixels`, async () => {
         const before = await hashes(page);
         const baseline = await page.evaluate(() => window.__lesson!.info());
+        const lostBefore = await page.evaluate(() => {
+          // Keep the canvases of this mount: after the remount their contexts must be lost (freed), not merely detached.
+          const w = window as unknown as { __e2eOld: HTMLCanvasElement[] };
+          w.__e2eOld = [...document.querySelectorAll<HTMLCanvasElement>('figure[data-figure] [data-stage] canvas')];
+          return w.__e2eOld.filter((c) => c.getContext('webgl2')!.isContextLost()).length;
+        });
+        expect(lostBefore, 'no context lost before the remount').toBe(0);
         for (let i = 0; i < remounts; i++) await page.evaluate(() => window.__lesson!.remount());
+        const freed = await page.evaluate(() => {
+          const old = (window as unknown as { __e2eOld: HTMLCanvasElement[] }).__e2eOld;
+          return { total: old.length, lost: old.filter((c) => c.getContext('webgl2')!.isContextLost()).length, attached: old.filter((c) => c.isConnected).length };
+        });
+        expect(freed, 'every disposed canvas freed its WebGL context and left the page').toEqual({ total: lesson.figures.length, lost: lesson.figures.length, attached: 0 });
         const after = await hashes(page);
         const info = await page.evaluate(() => window.__lesson!.info());
         const warnings = guard.messages.filter((m) => /too many active webgl contexts/i.test(m.text));
@@ -243,14 +262,17 @@ for (const lesson of lessons) {
           if (!what) {
             failures.push(`${c.label}: found no other valid value to set`);
           } else {
+            // The URL is written a moment later (throttled): wait for it while the pixels are read.
+            const urlChanged = page
+              .waitForFunction((before) => location.search !== before, beforeSearch, { timeout: 3000 })
+              .catch(() => failures.push(`${c.label}: ${what} did not change location.search (still ${JSON.stringify(beforeSearch)})`));
             await frame(page);
+            // Any figure may show the change (a control under one figure can be read by another).
             const afterHash = await hashes(page);
             const afterParams = await params(page);
             if (sameValue(afterParams[c.param], beforeParams[c.param])) failures.push(`${c.label}: ${what} did not change __lesson.params.${c.param}`);
             if (Object.keys(afterHash).every((id) => afterHash[id] === beforeHash[id])) failures.push(`${c.label}: ${what} changed no figure's pixels`);
-            await page
-              .waitForFunction((before) => location.search !== before, beforeSearch, { timeout: 3000 })
-              .catch(() => failures.push(`${c.label}: ${what} did not change location.search (still ${JSON.stringify(beforeSearch)})`));
+            await urlChanged;
             beforeHash = afterHash;
             beforeParams = afterParams;
           }
@@ -273,7 +295,7 @@ for (const lesson of lessons) {
         await expect(fig.locator('[data-stage] canvas')).toBeVisible();
         await expect(fig.locator('.controls')).toBeVisible();
         expect(Object.keys(await hashes(page))).toEqual([id]);
-        await test.step(`axe: the embedded figure ${id}`, () => axe(page, `lessons/${lesson.slug}/?embed=1&figure=${id}`));
+        await test.step(`axe: the embedded figure ${id}`, () => axe(page, `lessons/${lesson.slug}/?embed=1&figure=${id}`, { skipMath: true }));
       }
       // An instructor's page, on the same origin, resizing the iframe as an LMS does.
       const parentUrl = new URL('__e2e/parent.html', baseURL).href;
@@ -293,7 +315,8 @@ addEventListener('message', (e) => {
 </script></body></html>`,
         }),
       );
-      for (const id of lesson.figures) {
+      // The resize messages come from one code path for every figure: the first figure shows it works.
+      for (const id of lesson.figures.slice(0, 1)) {
         await page.goto(parentUrl);
         const src = new URL(url(lesson, `?embed=1&figure=${id}`), baseURL).href;
         await page.evaluate((s) => ((document.getElementById('f') as HTMLIFrameElement).src = s), src);
@@ -345,7 +368,9 @@ addEventListener('message', (e) => {
         const mark = guard.mark();
         const label = `#${n + 1} ${kind}${webgl ? '' : ' (no WebGL)'} ${q.length > 140 ? `${q.slice(0, 140)}…` : q}`;
         try {
-          await openLesson(p, url(lesson, q));
+          // State checks only: one figure needs to mount (it finds out whether WebGL2 works), not all of them.
+          await openLesson(p, url(lesson, q), { reveal: false });
+          await p.evaluate(() => window.__lesson!.reveal(window.__lesson!.figures[0]));
         } catch (e) {
           failures.push(`${label}: page did not load: ${(e as Error).message.split('\n')[0]}`);
           continue;
@@ -465,6 +490,8 @@ interface ControlRef {
   occurrence: number;
   label: string;
   param: string;
+  /** The figure whose controls hold it. */
+  figure: string;
   kind: 'range' | 'select' | 'checkbox' | 'number';
   point?: number;
   axis?: number;
@@ -491,6 +518,7 @@ async function visibleControls(page: Page): Promise<ControlRef[]> {
           occurrence,
           label: `${param}${point !== undefined ? `[${point}][${axis}]` : ''} (${kind} in ${figure})`,
           param,
+          figure,
           kind,
           point: point === undefined ? undefined : Number(point),
           axis: axis === undefined ? undefined : Number(axis),

@@ -130,10 +130,16 @@ export async function waitForLesson(page: Page, timeoutMs = 20_000 * TIMEOUT_SCA
  * Opens a lesson URL (relative to the base URL), waits for the hook, and
  * scrolls every figure into view in turn so each has mounted and drawn.
  */
-export async function openLesson(page: Page, url: string): Promise<void> {
+/**
+ * Opens a lesson page and waits for it; by default also scrolls every figure
+ * into view so all of them have mounted. `reveal: false` keeps only the
+ * figures near the first screen (what a reader gets on load): cheaper, for
+ * tests that read the state rather than every figure's pixels.
+ */
+export async function openLesson(page: Page, url: string, { reveal: all = true }: { reveal?: boolean } = {}): Promise<void> {
   await page.goto(url);
   await waitForLesson(page);
-  await reveal(page);
+  if (all) await reveal(page);
 }
 
 /** Scrolls figure id (or every figure in turn) into view; resolves once it has mounted and drawn. */
@@ -142,12 +148,13 @@ export async function reveal(page: Page, id?: string): Promise<void> {
   await page.evaluate((figure) => window.__lesson?.reveal?.(figure), id);
 }
 
-export async function hashes(page: Page): Promise<Record<string, string>> {
-  return page.evaluate(() => {
+/** Pixel hashes of every mounted figure, or of the figures named (each snapshot renders its figure once). */
+export async function hashes(page: Page, ids?: string[]): Promise<Record<string, string>> {
+  return page.evaluate((only) => {
     const out: Record<string, string> = {};
-    for (const [id, s] of Object.entries(window.__lesson!.snapshot())) out[id] = s.hash;
+    for (const [id, s] of Object.entries(window.__lesson!.snapshot(only))) out[id] = s.hash;
     return out;
-  });
+  }, ids);
 }
 
 export async function snapshots(page: Page): Promise<Record<string, Snap>> {

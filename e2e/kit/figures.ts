@@ -15,6 +15,7 @@ import type { ParamValues } from '../../src/ui/params';
 
 const params = {
   count: { type: 'range', label: 'Discs', min: 1, max: 12, step: 1, default: 5 },
+  size: { type: 'range', label: 'Disc size', min: 2, max: 20, step: 1, default: 8 },
 } as const;
 type Params = ParamValues<typeof params>;
 
@@ -66,6 +67,26 @@ const lesson = defineLesson({
         throw new Error('the mesh file is missing');
       },
     },
+    // Reads only `size`; placed far down the page, so it starts off screen.
+    other: {
+      title: 'A figure that reads another parameter',
+      description: 'One disc whose size follows its slider.',
+      controls: ['size'],
+      scene: (ctx) =>
+        figureScene<Params>(ctx, () => {
+          const view = new View2D(-1, 1, -1, 1);
+          const disc = new Discs(1, palette.orange, 8);
+          view.scene.add(disc.mesh);
+          return {
+            views: [view],
+            layout: (w, h) => view.layout(0, 0, w, h),
+            draw(p) {
+              disc.place(0, 0, 0, view.unitsPerPixel, undefined, p.size);
+              disc.count = 1;
+            },
+          };
+        }),
+    },
   },
 });
 
@@ -75,8 +96,10 @@ main.innerHTML = `<div class="notices" data-notices role="status" aria-live="pol
 <article><h1>Kit test: figures</h1><p>Two async figures.</p>
 ${Object.keys(lesson.figures)
   .map(
-    (id) => `<figure class="lesson-figure" id="figure-${id}" data-figure="${id}"><div class="figure-body"><div class="figure-stage" data-stage><p class="figure-placeholder">Figure</p></div><div class="figure-side" data-side></div></div></figure>`,
+    (id) => `${id === 'other' ? '<div class="kit-spacer"></div>' : ''}<figure class="lesson-figure" id="figure-${id}" data-figure="${id}"><div class="figure-body"><div class="figure-stage" data-stage><p class="figure-placeholder">Figure</p></div><div class="figure-side" data-side></div></div></figure>`,
   )
   .join('\n')}
 </article>`;
+// Far enough down that the figure after it is neither on screen nor near it (CSSOM styles pass the CSP).
+main.querySelector<HTMLElement>('.kit-spacer')!.style.height = '4000px';
 mountLessonPage(lesson);

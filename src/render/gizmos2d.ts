@@ -172,16 +172,37 @@ export interface DragHandlers {
   pick(px: number, py: number): number | null;
   move(handle: number, px: number, py: number): void;
   end?(): void;
+  /** What the scene's own keys do, for the canvas's description ("Keys 1 to 4 pick a key; arrows move it."). */
+  keys?: string;
 }
 
-/** Pointer dragging on a stage's canvas with pointer capture; removed with the stage. */
+/**
+ * Pointer dragging on a stage's canvas with pointer capture; removed with the stage.
+ * The canvas lets the browser pan vertically (touch-action: pan-y in site.css),
+ * so a swipe scrolls the page; only a touch that starts on a handle is kept
+ * (its touchstart default is prevented) and drags it.
+ */
 export function enableDrag(stage: Stage, h: DragHandlers): void {
   const canvas = stage.canvas;
   let active: number | null = null;
-  const local = (e: PointerEvent) => {
+  const local = (e: { clientX: number; clientY: number }) => {
     const r = canvas.getBoundingClientRect();
     return [e.clientX - r.left, e.clientY - r.top] as const;
   };
+  stage.declareInput({ drag: true, keys: h.keys });
+  // Non-passive: preventDefault here is what stops the page from scrolling under a dragged handle.
+  stage.listen(
+    canvas,
+    'touchstart',
+    (e) => {
+      const t = e.touches[0];
+      if (e.touches.length !== 1 || !t) return;
+      const [x, y] = local(t);
+      // Not cancelable while a fling still scrolls the page: then the touch only stops the fling.
+      if (e.cancelable && h.pick(x, y) !== null) e.preventDefault();
+    },
+    { passive: false },
+  );
   stage.listen(canvas, 'pointerdown', (e) => {
     const [x, y] = local(e);
     active = h.pick(x, y);
@@ -193,7 +214,7 @@ export function enableDrag(stage: Stage, h: DragHandlers): void {
   stage.listen(canvas, 'pointermove', (e) => {
     const [x, y] = local(e);
     if (active !== null) h.move(active, x, y);
-    else canvas.classList.toggle('can-grab', h.pick(x, y) !== null);
+    else if (e.pointerType === 'mouse') canvas.classList.toggle('can-grab', h.pick(x, y) !== null);
   });
   const stop = (e: PointerEvent) => {
     if (active === null) return;

@@ -28,26 +28,34 @@ export { View3D } from './view';
 
 const Y_UP = new Vector3(0, 1, 0);
 
+/** The orbit's keys, for the canvas's accessible description (the page shows it). */
+export const ORBIT_KEYS = 'Left and right arrows turn the view around; up and down arrows tilt it.';
+
 /**
  * Orbit the views by dragging on them (and with arrow keys on the focused
  * canvas, unless a scene handles them first). Calls onChange after each move.
+ * On touch only a sideways drag orbits (azimuth): the canvas lets the browser
+ * pan vertically, so a vertical swipe scrolls the page; the arrows tilt.
  */
 export function enableOrbit(stage: Stage, views: View3D[], onChange: () => void): void {
   const canvas = stage.canvas;
   let active: View3D | null = null;
+  let touch = false;
   let lastX = 0, lastY = 0;
+  stage.declareInput({ orbit: true, keys: ORBIT_KEYS });
   stage.listen(canvas, 'pointerdown', (e) => {
     const r = canvas.getBoundingClientRect();
     const x = e.clientX - r.left, y = e.clientY - r.top;
     active = views.find((v) => v.contains(x, y)) ?? null;
     if (!active) return;
+    touch = e.pointerType === 'touch';
     lastX = e.clientX;
     lastY = e.clientY;
     canvas.setPointerCapture(e.pointerId);
   });
   stage.listen(canvas, 'pointermove', (e) => {
     if (!active) return;
-    const dx = e.clientX - lastX, dy = e.clientY - lastY;
+    const dx = e.clientX - lastX, dy = touch ? 0 : e.clientY - lastY;
     lastX = e.clientX;
     lastY = e.clientY;
     for (const v of views) {
@@ -63,6 +71,7 @@ export function enableOrbit(stage: Stage, views: View3D[], onChange: () => void)
   };
   stage.listen(canvas, 'pointerup', stop);
   stage.listen(canvas, 'pointercancel', stop);
+  const deg = (r: number) => Math.round((r * 180) / Math.PI);
   stage.listen(canvas, 'keydown', (e) => {
     if (e.defaultPrevented) return;
     const d = { ArrowLeft: [0.1, 0], ArrowRight: [-0.1, 0], ArrowUp: [0, 0.1], ArrowDown: [0, -0.1] }[e.key];
@@ -74,6 +83,9 @@ export function enableOrbit(stage: Stage, views: View3D[], onChange: () => void)
       v.placeCamera();
     }
     onChange();
+    const v = views[0];
+    // Azimuth keeps turning past a full circle; say it in (−180°, 180°].
+    if (v) stage.announce(`View turned: azimuth ${180 - ((((180 - deg(v.azimuth)) % 360) + 360) % 360)}°, elevation ${deg(v.elevation)}°.`);
   });
 }
 

@@ -67,6 +67,20 @@ export interface Snapshot {
   nonBackground: number;
 }
 
+/**
+ * What a figure's canvas does with input, declared by enableDrag / enableOrbit
+ * (or a scene with keys of its own): the page turns it into the canvas's role,
+ * its accessible description and the touch hint.
+ */
+export interface StageInput {
+  /** Handles to drag (a touch on one drags it; elsewhere a swipe scrolls the page). */
+  drag: boolean;
+  /** A 3D view to orbit (on touch: a sideways drag; a vertical swipe scrolls). */
+  orbit: boolean;
+  /** Sentences saying which keys do what on the focused canvas. */
+  keys: string[];
+}
+
 type StageEventMap = HTMLElementEventMap & { webglcontextlost: WebGLContextEvent; webglcontextrestored: WebGLContextEvent };
 
 /** Counts shared by every stage of the page, for the tests' leak checks. */
@@ -87,6 +101,16 @@ export class Stage {
   /** False while the figure is scrolled out of view: renders wait until it is back. */
   private visible = true;
   private missedFrame = false;
+  /** The input this canvas takes (see declareInput). */
+  readonly input: StageInput = { drag: false, orbit: false, keys: [] };
+  /** Set by the page: called when declareInput changes what the canvas takes. */
+  onInputChange: ((input: StageInput) => void) | null = null;
+  /** Set by the page: says a short message politely to screen readers. */
+  onAnnounce: ((message: string) => void) | null = null;
+  /** How the last edit on the canvas was made: the page announces keyboard edits only. */
+  lastInput: 'key' | 'pointer' | null = null;
+  /** performance.now() of that input. */
+  lastInputAt = -Infinity;
 
   /**
    * @param host element the canvas fills (its CSS size decides the canvas size)
@@ -122,6 +146,13 @@ export class Stage {
       this.onStatus(null);
       this.invalidate();
     });
+    // Capture phase: recorded before any scene's own handler edits a parameter.
+    const note = (how: 'key' | 'pointer') => {
+      this.lastInput = how;
+      this.lastInputAt = performance.now();
+    };
+    this.listen(canvas, 'keydown', () => note('key'), { capture: true });
+    this.listen(canvas, 'pointerdown', () => note('pointer'), { capture: true });
     this.resizeObserver = new ResizeObserver(() => this.resize());
     this.resizeObserver.observe(host);
     this.resize();
@@ -138,6 +169,23 @@ export class Stage {
   ): void {
     target.addEventListener(type, handler as EventListener, options);
     this.cleanups.push(() => target.removeEventListener(type, handler as EventListener, options));
+  }
+
+  /**
+   * Declares input the canvas takes (kit gestures call it; a scene with keys
+   * of its own adds a sentence such as "Keys 1 to 4 pick a key."): the page
+   * makes the canvas an interactive control and describes it.
+   */
+  declareInput(patch: Partial<Pick<StageInput, 'drag' | 'orbit'>> & { keys?: string }): void {
+    if (patch.drag) this.input.drag = true;
+    if (patch.orbit) this.input.orbit = true;
+    if (patch.keys && !this.input.keys.includes(patch.keys)) this.input.keys.push(patch.keys);
+    this.onInputChange?.(this.input);
+  }
+
+  /** A polite screen-reader message (after a keyboard edit); silent unless the page listens. */
+  announce(message: string): void {
+    this.onAnnounce?.(message);
   }
 
   setScene(scene: Scene<unknown>): void {

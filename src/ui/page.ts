@@ -4,11 +4,12 @@
  * URL in step, and exposes the test hook window.__lesson.
  */
 import { Clock, clock as pageClock, flushRenders } from '../render/loop';
-import { Stage, stageStats, WebGL2Unavailable, type Scene, type Snapshot, type StageInfo } from '../render/stage';
+import { Stage, stageStats, WebGL2Unavailable, type Scene, type Snapshot, type StageInfo, type StageInput } from '../render/stage';
 import { createControl, el, type Control } from './controls';
-import { embedSnippet, isEmbed, postHeightToParent } from './embed';
+import { embedFrameHeight, embedSnippet, embedValues, isEmbed, postHeightToParent } from './embed';
 import type { ClockDef, FigureDef, LessonDef } from './lesson';
 import { createPlot, type LivePlot } from './plots';
+import { editAnnouncement, inputDescription, touchHint } from './a11y';
 import { coerce, defaults, parseQuery, toQuery, type ParamValues, type Schema } from './params';
 import { enhanceQuestions } from './questions';
 
@@ -40,6 +41,12 @@ interface MountedFigure<P> {
   plots: LivePlot<P>[];
   readouts: HTMLElement | null;
   status: HTMLElement;
+  /** Screen-reader only: what a keyboard edit on the canvas did (the one live region that speaks on edits). */
+  announcer: HTMLElement;
+  /** Shown on touch screens: which gesture does what on this canvas. */
+  hint: HTMLElement;
+  /** The canvas's accessible description (its title, what it shows, what it takes). */
+  describer: HTMLElement;
   /** The clock its transport drives, if it shows one. */
   binding: ClockBinding | null;
   /** Parameter keys the figure read since its last update: a change of any other key skips it. */
@@ -68,7 +75,8 @@ export interface LessonHook {
   /** Which figures have a live stage now. */
   mounted(): string[];
   frame(): Promise<void>;
-  snapshot(): Record<string, Snapshot>;
+  /** Renders and hashes the figures (all mounted ones, or those named). */
+  snapshot(ids?: string[]): Record<string, Snapshot>;
   info(): { figures: Record<string, StageInfo>; stats: typeof stageStats; playing: boolean; webgl2: boolean };
   remount(): Promise<void>;
 }
@@ -97,6 +105,11 @@ function makeWideMathFocusable(root: ParentNode): void {
   update();
   window.addEventListener('resize', update);
 }
+
+/** A keyboard edit is announced this long after the last key, so a held arrow key does not chatter. */
+const ANNOUNCE_DELAY_MS = 400;
+/** An edit within this long of a key press on the canvas counts as made with the keyboard. */
+const KEY_EDIT_WINDOW_MS = 1000;
 
 const nextFrame = () => new Promise<void>((r) => requestAnimationFrame(() => r()));
 
@@ -161,6 +174,11 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     const side = root.querySelector<HTMLElement>('[data-side]')!;
     const status = el('p', { class: 'figure-status', role: 'status', 'aria-live': 'polite' });
     stageHost.after(status);
+    const hint = el('p', { class: 'figure-touch-hint', hidden: '' });
+    status.after(hint);
+    const announcer = el('p', { class: 'sr-only', role: 'status', 'aria-live': 'polite', 'data-announce': '' });
+    const describer = el('p', { class: 'sr-only', id: `figure-about-${id}`, hidden: '' });
+    hint.after(announcer, describer);
     const panel = el('div', { class: 'controls', role: 'group', 'aria-label': `Controls: ${def.title}` });
     const binding = def.clock ? bindClock(new Clock(), def.clock) : lessonBinding && def.controls.includes(lessonBinding.param) ? lessonBinding : null;
     if (binding) panel.append(transport(binding, id));
@@ -178,7 +196,8 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     side.append(panel);
     let readouts: HTMLElement | null = null;
     if (def.readouts) {
-      readouts = el('dl', { class: 'readouts', 'aria-live': 'polite' });
+      // Not a live region: it would chatter while the clock plays; keyboard edits are announced instead.
+      readouts = el('dl', { class: 'readouts' });
       side.prepend(readouts);
     }
     const used = new Set<string>();
@@ -188,12 +207,18 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
         return (target as Record<string | symbol, unknown>)[key];
       },
     }) as P;
-    figures.push({ id, def, root, stageHost, stage: null, scene: null, plots: [], readouts, status, binding, used, view, near: false, onScreen: false, mounting: null, generation: 0 });
+    if (embed) {
+      // The fitted embed layout: caption and code listings scroll with the controls, beside the picture.
+      const caption = root.querySelector(':scope > figcaption');
+      if (caption) side.append(caption);
+      for (const src of root.querySelectorAll(':scope > .source-view')) side.append(src);
+    }
+    figures.push({ id, def, root, stageHost, stage: null, scene: null, plots: [], readouts, status, announcer, hint, describer, binding, used, view, near: false, onScreen: false, mounting: null, generation: 0 });
   }
 
   function transport(binding: ClockBinding, figureId: string): HTMLElement {
     const { clock, param } = binding;
-    const bar = el('div', { class: 'transport', role: 'group', 'aria-label': 'Playback' });
+    const bar = el('div', { class: 'transport', role: 'group', 'aria-label': 'Playback', 'data-clock': param });
     const play = el('button', { type: 'button', class: 'transport-play', 'aria-pressed': 'false' }, 'Play');
     const step = el('button', { type: 'button' }, 'Step');
     const rewind = el('button', { type: 'button' }, 'Rewind');
@@ -255,7 +280,8 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
         box.hidden = !open;
         embedButton.setAttribute('aria-expanded', String(open));
         const fig = figures.find((f) => f.id === id);
-        area.value = embedSnippet(def.title, currentUrl(true, id), (fig?.root.getBoundingClientRect().height ?? 480) + 40);
+        // Sized for the fitted embed layout at this figure's width (about the column an LMS page gives it).
+        area.value = embedSnippet(def.title, currentUrl(true, id), embedFrameHeight(fig?.root.getBoundingClientRect().width ?? 800));
         if (open) area.select();
       });
       copy.addEventListener('click', () => copyText(area.value, copyStatus, 'Embed code copied.'));
@@ -267,7 +293,9 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
 
   function currentUrl(asEmbed: boolean, figure: string): string {
     const extra: Record<string, string> = asEmbed ? { embed: '1', figure } : {};
-    const q = toQuery(schema, values, extra);
+    // An embed of a playing figure starts playing: its clock's time is left out.
+    const playing = asEmbed ? [...bindings].filter((b) => b.clock.playing).map((b) => b.param) : [];
+    const q = toQuery(schema, embedValues(values, defaults(schema), playing) as P, extra);
     const url = new URL(location.href);
     url.search = q;
     url.hash = asEmbed ? '' : `figure-${figure}`;
@@ -313,7 +341,9 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
       return undefined;
     }
     const { value, notice } = coerce(name, spec, raw);
-    if (notice && source !== 'control') notify(notice);
+    // A control or a drag in the canvas shows its own clamped or snapped value: a notice per drag step
+    // would pile up (and, above the figure, push the page down under the finger).
+    if (notice && source !== 'control' && source !== 'scene') notify(notice);
     (values as Record<string, unknown>)[name] = value;
     // A control shows its own edit already; a clamped or snapped edit is shown back.
     for (const c of controls.get(name) ?? []) c.set(value);
@@ -480,6 +510,9 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
       return;
     }
     f.stage = stage;
+    stage.onInputChange = (input) => describeCanvas(f, input);
+    stage.onAnnounce = (m) => announceLater(f, m);
+    describeCanvas(f, stage.input);
     stage.setVisible(f.onScreen || embed);
     mountPlots(f);
     f.root.classList.add('figure-loading');
@@ -488,7 +521,12 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
       stage,
       params: f.view,
       setParams: (patch: Partial<P>) => {
-        for (const [k, v] of Object.entries(patch)) setParam(k, v, 'scene');
+        const byKey = stage.lastInput === 'key' && performance.now() - stage.lastInputAt < KEY_EDIT_WINDOW_MS;
+        for (const [k, v] of Object.entries(patch)) {
+          const before = (values as Record<string, unknown>)[k];
+          const after = setParam(k, v, 'scene');
+          if (byKey && schema[k]) announceLater(f, editAnnouncement(schema[k], before, after, f.def.readouts?.(values) ?? []));
+        }
       },
     };
     return (async () => {
@@ -513,6 +551,8 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
         return;
       }
       f.scene = scene;
+      // A canvas that takes no input is a picture, not a tab stop.
+      if (!stage.input.drag && !stage.input.orbit && stage.input.keys.length === 0) stage.canvas.tabIndex = -1;
       f.root.classList.remove('figure-loading');
       if (f.status.textContent === 'Loading the figure…') f.status.textContent = '';
       f.used.clear();
@@ -520,6 +560,35 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
       stage.setScene(scene as Scene<unknown>);
       stage.renderNow();
     })();
+  }
+
+  /** Makes an interactive canvas a described control, and shows the touch hint. */
+  function describeCanvas(f: MountedFigure<P>, input: StageInput) {
+    const canvas = f.stage?.canvas;
+    if (!canvas) return;
+    const interactive = input.drag || input.orbit || input.keys.length > 0;
+    f.hint.textContent = touchHint(input);
+    f.hint.hidden = f.hint.textContent === '';
+    if (!interactive) return;
+    // role=application: a screen reader passes the arrow keys to the figure instead of reading on.
+    canvas.setAttribute('role', 'application');
+    canvas.setAttribute('aria-roledescription', 'interactive figure');
+    canvas.setAttribute('aria-label', f.def.title);
+    f.describer.textContent = `${f.def.description} ${inputDescription(input)}`;
+    canvas.setAttribute('aria-describedby', f.describer.id);
+  }
+
+  /** Announces `message` once the keys have rested (a held arrow key gives one message, not one per step). */
+  const announceTimers = new Map<MountedFigure<P>, number>();
+  function announceLater(f: MountedFigure<P>, message: string) {
+    clearTimeout(announceTimers.get(f));
+    announceTimers.set(
+      f,
+      window.setTimeout(() => {
+        announceTimers.delete(f);
+        f.announcer.textContent = message;
+      }, ANNOUNCE_DELAY_MS),
+    );
   }
 
   function unmountFigure(f: MountedFigure<P>) {
@@ -633,9 +702,9 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
       for (const f of figures) f.stage?.renderNow();
       await nextFrame();
     },
-    snapshot() {
+    snapshot(ids?: string[]) {
       const out: Record<string, Snapshot> = {};
-      for (const f of figures) if (f.stage && f.scene) out[f.id] = f.stage.snapshot();
+      for (const f of figures) if (f.stage && f.scene && (!ids || ids.includes(f.id))) out[f.id] = f.stage.snapshot();
       return out;
     },
     info() {
