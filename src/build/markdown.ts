@@ -19,7 +19,8 @@ import MarkdownIt from 'markdown-it';
 
 type Markdown = InstanceType<typeof MarkdownIt>;
 import temml from 'temml';
-import { dirname } from 'node:path';
+import { existsSync } from 'node:fs';
+import { dirname, join } from 'node:path';
 import { resolveSource } from './source.ts';
 
 export interface RenderContext {
@@ -33,6 +34,48 @@ export interface RenderedLesson {
   html: string;
   figures: string[];
   questions: number;
+  /** The prose's h2 headings, in order, with the anchor each got: the table of contents. */
+  headings: Heading[];
+  /** Words a reader reads: prose, captions and questions, without math and code listings. */
+  words: number;
+}
+
+export interface Heading {
+  id: string;
+  text: string;
+}
+
+/** What md.render's env carries between the prose chunks of one lesson: anchors must be unique page-wide. */
+interface HeadingEnv {
+  headings: Heading[];
+  ids: Set<string>;
+}
+
+/** A heading's anchor: lowercase words joined by dashes ("Why slerp?" → "why-slerp"), unique in the page. */
+export function headingId(text: string, taken: Set<string>): string {
+  const base =
+    text
+      .normalize('NFKD')
+      .replace(/[\u0300-\u036f]/g, '')
+      .toLowerCase()
+      .replace(/[^a-z0-9]+/g, '-')
+      .replace(/^-+|-+$/g, '') || 'section';
+  // "figure-" and "q<n>" are the ids of figures and questions; keep headings apart from them.
+  let id = /^(figure-|q\d+$)/.test(base) ? `s-${base}` : base;
+  for (let n = 2; taken.has(id); n++) id = `${base}-${n}`;
+  taken.add(id);
+  return id;
+}
+
+/** Words in rendered HTML, leaving out math (read as symbols, not words) and code listings. */
+export function countWords(html: string): number {
+  const text = html
+    .replace(/<math[\s\S]*?<\/math>/g, ' ')
+    .replace(/<details class="source-view">[\s\S]*?<\/details>/g, ' ')
+    .replace(/<p class="figure-placeholder">[\s\S]*?<\/p>/g, ' ')
+    .replace(/<[^>]+>/g, ' ')
+    .replace(/&[a-z#0-9]+;/gi, ' ');
+  return (text.match(/[A-Za-z0-9\u00C0-\u024F'’-]*[A-Za-z0-9\u00C0-\u024F]/g) ?? []).length;
 }
 
 function tex(source: string, displayMode: boolean, file: string): string {
@@ -106,6 +149,22 @@ export function createMarkdown(file: string): Markdown {
     return true;
   });
 
+  // Section headings get anchors (h2 also go into the table of contents).
+  md.renderer.rules.heading_open = (tokens, i, options, rawEnv, self) => {
+    const env = (rawEnv ?? {}) as Partial<HeadingEnv>;
+    const inline = tokens[i + 1];
+    const text = (inline?.children ?? [])
+      .filter((t) => t.type === 'text' || t.type === 'code_inline' || t.type === 'math_inline')
+      .map((t) => t.content)
+      .join('')
+      .trim();
+    const taken = env.ids ?? new Set<string>();
+    const id = headingId(text, taken);
+    tokens[i].attrSet('id', id);
+    if (tokens[i].tag === 'h2' && env.headings) env.headings.push({ id, text: md.renderInline(inline?.content ?? text) });
+    return self.renderToken(tokens, i, options);
+  };
+
   md.renderer.rules.math_inline = (tokens, i) => tex(tokens[i].content, false, file);
   md.renderer.rules.math_block = (tokens, i) => `<div class="math-display">${tex(tokens[i].content, true, file)}</div>\n`;
   return md;
@@ -123,8 +182,9 @@ export function renderLessonBody(body: string, ctx: RenderContext): RenderedLess
   const figures: string[] = [];
   let questions = 0;
   let prose: string[] = [];
+  const env: HeadingEnv = { headings: [], ids: new Set() };
   const flush = () => {
-    if (prose.length) out.push(md.render(prose.join('\n')));
+    if (prose.length) out.push(md.render(prose.join('\n'), env as unknown as Record<string, unknown>));
     prose = [];
   };
 
@@ -153,7 +213,8 @@ export function renderLessonBody(body: string, ctx: RenderContext): RenderedLess
     i = j;
   }
   flush();
-  return { html: out.join('\n'), figures, questions };
+  const html = out.join('\n');
+  return { html, figures, questions, headings: env.headings, words: countWords(html) };
 }
 
 function renderFigure(id: string, block: string[], md: Markdown, ctx: RenderContext, where: string): string {
@@ -173,15 +234,30 @@ function renderFigure(id: string, block: string[], md: Markdown, ctx: RenderCont
     );
   });
   const cap = caption.join('\n').trim();
+  // A still of the default state (scripts/stills.mjs writes it; optional, so a fresh clone builds without a browser).
+  const still = existsSync(join(ctx.root, dirname(ctx.file), 'stills', `${id}.jpg`))
+    ? `<img class="figure-still" src="./stills/${id}.jpg" alt="A still picture of the figure in its default state, with its labels.">`
+    : '';
   return (
     `<figure class="lesson-figure" id="figure-${id}" data-figure="${id}">\n` +
-    `<div class="figure-body"><div class="figure-stage" data-stage><p class="figure-placeholder">` +
-    `The interactive figure starts here when JavaScript and WebGL2 are available.</p></div>` +
+    `<div class="figure-body"><div class="figure-stage${still ? ' has-still' : ''}" data-stage>${still}<p class="figure-placeholder">` +
+    `${still ? 'A still picture: the' : 'The'} interactive figure starts here when JavaScript and WebGL2 are available.</p></div>` +
     `<div class="figure-side" data-side></div></div>\n` +
     (cap ? `<figcaption>${md.renderInline(cap)}</figcaption>\n` : '') +
     listings.join('\n') +
     `</figure>\n`
   );
+}
+
+/**
+ * An option that is math only ("$z$") gets an aria-label with its TeX as text:
+ * accessibility checkers (axe) and some screen readers compute no name from a
+ * label holding only MathML.
+ */
+function mathName(text: string): string {
+  const t = text.trim();
+  if (!/^\$[^$]+\$$/.test(t)) return '';
+  return ` aria-label="${escapeHtml(t.slice(1, -1).replace(/\\([a-zA-Z]+)/g, '$1').replace(/[{}]/g, ''))}"`;
 }
 
 function renderQuestion(
@@ -214,7 +290,7 @@ function renderQuestion(
     const options = choices
       .map(
         (c, k) =>
-          `<div class="choice"><input type="radio" name="${id}" id="${id}-${k}" value="${k}" data-correct="${c.correct}">` +
+          `<div class="choice"><input type="radio" name="${id}" id="${id}-${k}" value="${k}" data-correct="${c.correct}"${mathName(c.text)}>` +
           `<label for="${id}-${k}">${inline(c.text)}</label></div>`,
       )
       .join('');

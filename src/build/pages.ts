@@ -5,7 +5,7 @@
  */
 import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { renderLessonBody } from './markdown.ts';
+import { renderLessonBody, type RenderedLesson } from './markdown.ts';
 
 export interface LessonMeta {
   slug: string;
@@ -16,6 +16,33 @@ export interface LessonMeta {
   file: string;
   body: string;
   hasCover: boolean;
+  /** Slugs of the lessons to read first (frontmatter `prerequisites: a, b`), checked to exist. */
+  prerequisites: string[];
+}
+
+/** Where the code lives, from package.json (`repository`, `license`); absent fields link nothing. */
+export interface SiteInfo {
+  repository?: string;
+  license?: string;
+}
+
+/** Reading speed for technical prose with math and figures, words a minute (slower than the ~240 of light reading). */
+export const WORDS_PER_MINUTE = 180;
+
+/** Minutes to read a lesson of `words` words, rounded up, at least 1. */
+export function readingMinutes(words: number): number {
+  return Math.max(1, Math.ceil(words / WORDS_PER_MINUTE));
+}
+
+/** Reads the repository URL and licence from package.json; only an http(s) repository URL is linked. */
+export function siteInfo(root: string): SiteInfo {
+  const file = join(root, 'package.json');
+  if (!existsSync(file)) return {};
+  const pkg = JSON.parse(readFileSync(file, 'utf8')) as { repository?: string | { url?: string }; license?: string };
+  const raw = typeof pkg.repository === 'string' ? pkg.repository : pkg.repository?.url;
+  const url = raw?.replace(/^git\+/, '').replace(/\.git$/, '');
+  const license = pkg.license && pkg.license !== 'UNLICENSED' ? pkg.license : undefined;
+  return { repository: url && /^https?:\/\//.test(url) ? url : undefined, license };
 }
 
 export const SITE_TITLE = 'Basic Animation';
@@ -74,7 +101,13 @@ export function discoverLessons(root: string): LessonMeta[] {
       file: `lessons/${slug}/lesson.md`,
       body,
       hasCover: existsSync(join(dir, slug, 'cover.svg')),
+      prerequisites: (data.prerequisites ?? '').split(',').map((x) => x.trim()).filter(Boolean),
     });
+  }
+  for (const l of lessons) {
+    for (const p of l.prerequisites) {
+      if (p === l.slug || !lessons.some((o) => o.slug === p)) throw new Error(`${l.file}: prerequisite "${p}" is not another lesson's slug`);
+    }
   }
   return lessons.sort((a, b) => a.order - b.order || a.slug.localeCompare(b.slug));
 }
@@ -99,30 +132,74 @@ ${withCsp ? `<meta http-equiv="Content-Security-Policy" content="${CSP}">` : ''}
 ${extra}</head>`;
 }
 
-function header(homeHref: string): string {
+/**
+ * The header: the course title and a menu of every lesson (a <details>, so it
+ * opens without JavaScript). `current` marks the lesson being read.
+ */
+function header(homeHref: string, lessons: LessonMeta[], current?: LessonMeta): string {
+  const items = lessons
+    .map(
+      (l, i) =>
+        `<li><a href="${homeHref}lessons/${l.slug}/"${l === current ? ' aria-current="page"' : ''}>${i + 1}. ${escapeHtml(l.title)}</a></li>`,
+    )
+    .join('');
+  const menu = lessons.length
+    ? `<nav class="site-menu" aria-label="Lessons"><details><summary>Lessons</summary><ol>${items}</ol></details></nav>`
+    : '';
   return `<a class="skip-link" href="#main">Skip to the content</a>
 <header class="site-header"><a class="site-title" href="${homeHref}">${SITE_TITLE}</a>
-<span class="site-tagline">how computer animation works, with the real algorithms</span></header>`;
+<span class="site-tagline">how computer animation works, with the real algorithms</span>${menu}</header>`;
 }
 
-const footer = `<footer class="site-footer"><p>Basic Animation is an open-source course. Every figure runs the tested code it shows; every state is a link you can share.</p></footer>`;
+export function footer(site: SiteInfo): string {
+  const links = [
+    site.repository ? `<a href="${escapeHtml(site.repository)}">The source code</a>` : '',
+    site.license ? `Licence: ${escapeHtml(site.license)}${site.repository ? ` (see LICENSE in the repository)` : ''}.` : '',
+  ].filter(Boolean);
+  return `<footer class="site-footer"><p>Basic Animation is an open-source course. Every figure runs the tested code it shows; every state is a link you can share.</p>${
+    links.length ? `\n<p class="site-source">${links.join(' · ')}</p>` : ''
+  }</footer>`;
+}
 
-export function homePage(lessons: LessonMeta[]): string {
+/** What the home page's cards show of each lesson, taken from its rendered prose. */
+export interface LessonFacts {
+  minutes: number;
+  questions: number;
+}
+
+export function lessonFacts(r: RenderedLesson): LessonFacts {
+  return { minutes: readingMinutes(r.words), questions: r.questions };
+}
+
+export function homePage(lessons: LessonMeta[], facts: Map<string, LessonFacts> = new Map(), site: SiteInfo = {}): string {
+  const titleOf = (slug: string) => lessons.find((l) => l.slug === slug)?.title ?? slug;
   const cards = lessons
-    .map(
-      (l, i) => `<li class="lesson-card">
+    .map((l, i) => {
+      const f = facts.get(l.slug);
+      const meta = [
+        f ? `<span class="card-time">${f.minutes} min read</span>` : '',
+        f?.questions ? `<span class="card-questions">${f.questions} question${f.questions === 1 ? '' : 's'}</span>` : '',
+      ].filter(Boolean);
+      const before = l.prerequisites.length
+        ? // Text, not links: each card holds one link, its lesson's.
+          `<p class="card-prereq">Read first: ${l.prerequisites.map((p) => escapeHtml(titleOf(p))).join(', ')}</p>`
+        : '';
+      return `<li class="lesson-card">
 <a href="./lessons/${l.slug}/">
 ${l.hasCover ? `<img src="/lessons/${l.slug}/cover.svg" alt="" width="320" height="180">` : ''}
 <span class="lesson-number">Lesson ${i + 1}</span>
 <span class="lesson-card-title">${escapeHtml(l.title)}</span>
 </a>
 <p>${escapeHtml(l.summary)}</p>
-</li>`,
-    )
+${meta.length ? `<p class="card-meta">${meta.join(' · ')}</p>` : ''}
+${before}
+<p class="card-progress" data-progress="${l.slug}" data-questions="${f?.questions ?? 0}" hidden></p>
+</li>`;
+    })
     .join('\n');
   return `${head(SITE_TITLE, 'An interactive course on how computer animation works.')}
 <body class="home">
-${header('./')}
+${header('./', lessons)}
 <main id="main">
 <h1>${SITE_TITLE}</h1>
 <p class="intro">Animation is numbers that change over time. Each lesson here is one idea from a first course in computer animation,
@@ -132,15 +209,25 @@ Drag, scrub, and break things on purpose: every state is a link you can share, a
 <ol class="lesson-list">
 ${cards}
 </ol>
+<p class="progress-clear-all" hidden><button type="button" data-clear-progress>Forget my answers in every lesson</button></p>
 </main>
-${footer}
+${footer(site)}
+<script type="module">
+import { showProgressOnCards } from '/src/ui/progress.ts';
+showProgressOnCards(document);
+</script>
 </body>
 </html>
 `;
 }
 
-export function lessonPage(lesson: LessonMeta, lessons: LessonMeta[], root: string): { html: string; figures: string[] } {
-  const rendered = renderLessonBody(lesson.body, { root, file: lesson.file });
+export function lessonPage(
+  lesson: LessonMeta,
+  lessons: LessonMeta[],
+  root: string,
+  rendered: RenderedLesson = renderLessonBody(lesson.body, { root, file: lesson.file }),
+  site: SiteInfo = {},
+): { html: string; figures: string[] } {
   if (/\sstyle="/.test(rendered.html)) {
     throw new Error(`${lesson.file}: the rendered prose has an inline style attribute, which the CSP blocks`);
   }
@@ -149,30 +236,50 @@ export function lessonPage(lesson: LessonMeta, lessons: LessonMeta[], root: stri
   const next = lessons[i + 1];
   const pager = `<nav class="pager" aria-label="Previous and next lesson">
 ${prev ? `<a rel="prev" href="../${prev.slug}/"><span>Previous</span> ${escapeHtml(prev.title)}</a>` : '<span></span>'}
-${next ? `<a rel="next" href="../${next.slug}/"><span>Next</span> ${escapeHtml(next.title)}</a>` : '<span></span>'}
+${next ? `<a rel="next" href="../${next.slug}/"><span>Next</span> ${escapeHtml(next.title)}</a>` : `<a class="pager-home" href="../../"><span>Next</span> All lessons (the course home)</a>`}
 </nav>`;
+  const toc = rendered.headings.length
+    ? `<nav class="toc" aria-label="Contents"><p class="toc-title">On this page</p><ol>${rendered.headings
+        .map((h) => `<li><a href="#${h.id}">${h.text}</a></li>`)
+        .join('')}</ol></nav>`
+    : '';
+  const minutes = readingMinutes(rendered.words);
+  const prereq = lesson.prerequisites.length
+    ? ` · Read first: ${lesson.prerequisites
+        .map((p) => `<a href="../${p}/">${escapeHtml(lessons.find((l) => l.slug === p)!.title)}</a>`)
+        .join(', ')}`
+    : '';
   const html = `${head(
     `${lesson.title} · ${SITE_TITLE}`,
     lesson.summary,
-    `<link vite-ignore rel="alternate" type="application/json+oembed" href="./oembed.json" title="${escapeHtml(lesson.title)}">\n`,
+    // The first link is what oEmbed consumers read (the first figure); one more per figure, for tools that list them.
+    `<link vite-ignore rel="alternate" type="application/json+oembed" href="./oembed.json" title="${escapeHtml(lesson.title)}">\n` +
+      rendered.figures
+        .map((f) => `<link vite-ignore rel="alternate" type="application/json+oembed" href="./oembed/${f}.json" title="${escapeHtml(lesson.title)}: figure ${f}">\n`)
+        .join(''),
   )}
 <body class="lesson-page">
-${header('../../')}
+${header('../../', lessons, lesson)}
 <main id="main" class="lesson" data-lesson="${lesson.slug}" data-figures="${rendered.figures.join(' ')}">
 <article>
 <p class="lesson-number">Lesson ${i + 1} of ${lessons.length}</p>
 <h1>${escapeHtml(lesson.title)}</h1>
 <p class="lesson-summary">${escapeHtml(lesson.summary)}</p>
+<p class="lesson-meta">${minutes} min read${rendered.questions ? ` · ${rendered.questions} question${rendered.questions === 1 ? '' : 's'}` : ''}${prereq}</p>
+<p class="lesson-progress" data-lesson-progress hidden></p>
+${toc}
 <div class="notices" data-notices role="status" aria-live="polite"></div>
 ${rendered.html}
 </article>
 ${pager}
 </main>
-${footer}
+${footer(site)}
 <script type="module">
 import lesson from './lesson.ts';
 import { mountLessonPage } from '/src/ui/page.ts';
+import { preparePrint } from '/src/ui/print.ts';
 mountLessonPage(lesson);
+preparePrint(document);
 </script>
 </body>
 </html>
@@ -180,42 +287,94 @@ mountLessonPage(lesson);
   return { html, figures: rendered.figures };
 }
 
-/** oEmbed (type "rich"): the iframe snippet of the lesson's first figure. */
-export function oembed(lesson: LessonMeta, courseUrl: string): string {
-  const src = `${courseUrl.replace(/\/?$/, '/')}lessons/${lesson.slug}/?embed=1`;
+/** Size of the frame an oEmbed consumer gets: the embed layout fits it (figure and controls side by side). */
+export const OEMBED_WIDTH = 800;
+export const OEMBED_HEIGHT = 500;
+
+/**
+ * The course's absolute base URL from COURSE_URL, ending in "/"; undefined when
+ * unset (oEmbed documents then carry root-relative-free relative URLs, which
+ * only work on the course's own pages). A value that is not an absolute
+ * http(s) URL fails the build with a message, rather than shipping bad embeds.
+ */
+export function courseBase(courseUrl: string | undefined): string | undefined {
+  if (courseUrl === undefined || courseUrl === '') return undefined;
+  let u: URL;
+  try {
+    u = new URL(courseUrl);
+  } catch {
+    throw new Error(`COURSE_URL="${courseUrl}" is not an absolute URL (write it as https://your.host/course/)`);
+  }
+  if (u.protocol !== 'https:' && u.protocol !== 'http:') throw new Error(`COURSE_URL="${courseUrl}" must start with https:// or http://`);
+  return u.href.replace(/[?#].*$/, '').replace(/\/?$/, '/');
+}
+
+/** Where a figure's oEmbed document is written, from the course root. */
+export const oembedPath = (slug: string, figure: string) => `lessons/${slug}/oembed/${figure}.json`;
+
+/**
+ * oEmbed (type "rich") of one figure: its embed iframe (`?embed=1&figure=<id>`,
+ * the figure's default state), absolute when the course URL is known.
+ */
+export function oembed(lesson: LessonMeta, figure: string, base: string | undefined, relativeRoot = '../../../'): string {
+  // Without a base, relative to the document itself (lessons/<slug>/oembed/<figure>.json by default).
+  const page = `${base ?? relativeRoot}lessons/${lesson.slug}/`;
+  const src = `${page}?embed=1&figure=${figure}`;
+  const title = `${lesson.title}: figure “${figure}”`;
   return JSON.stringify(
     {
       version: '1.0',
       type: 'rich',
       provider_name: SITE_TITLE,
-      title: lesson.title,
-      width: 720,
-      height: 560,
-      html: `<iframe title="${escapeHtml(lesson.title)}" src="${escapeHtml(src)}" width="720" height="560" loading="lazy" allow="fullscreen"></iframe>`,
+      ...(base ? { provider_url: base } : {}),
+      title,
+      width: OEMBED_WIDTH,
+      height: OEMBED_HEIGHT,
+      html: `<iframe title="${escapeHtml(title)}" src="${escapeHtml(src)}" width="${OEMBED_WIDTH}" height="${OEMBED_HEIGHT}" loading="lazy" allow="fullscreen"></iframe>`,
+      // Not in the oEmbed spec (extra fields are allowed): which figure, and the page it comes from.
+      figure,
+      lesson_url: `${page}#figure-${figure}`,
     },
     null,
     2,
   );
 }
 
-/** Writes every generated page; returns the HTML entry files for the build. */
+/**
+ * Writes every generated page and each lesson's oembed.json (the dev server
+ * serves them from the tree); returns the HTML entry files for the build and
+ * every oEmbed document by its output path (the plugin emits them, so the
+ * per-figure ones never land in the source tree).
+ */
 export function writePages(
   root: string,
-  courseUrl: string,
+  courseUrl: string | undefined,
   csp = true,
-): { inputs: Record<string, string>; lessons: LessonMeta[] } {
+): { inputs: Record<string, string>; lessons: LessonMeta[]; oembeds: Record<string, string> } {
   withCsp = csp;
+  const base = courseBase(courseUrl);
+  const site = siteInfo(root);
   const lessons = discoverLessons(root);
   const inputs: Record<string, string> = { home: join(root, 'index.html') };
-  writeFileSync(inputs.home, homePage(lessons));
+  const facts = new Map<string, LessonFacts>();
+  const oembeds: Record<string, string> = {};
   for (const l of lessons) {
-    const { html } = lessonPage(l, lessons, root);
+    const rendered = renderLessonBody(l.body, { root, file: l.file });
+    facts.set(l.slug, lessonFacts(rendered));
+    const { html, figures } = lessonPage(l, lessons, root, rendered, site);
     const file = join(root, 'lessons', l.slug, 'index.html');
     writeFileSync(file, html);
-    writeFileSync(join(root, 'lessons', l.slug, 'oembed.json'), oembed(l, courseUrl));
+    // oembed.json (linked from the page's head) is the first figure's; each figure has its own under oembed/.
+    if (figures.length) {
+      const first = oembed(l, figures[0], base, '../../');
+      writeFileSync(join(root, 'lessons', l.slug, 'oembed.json'), first);
+      oembeds[`lessons/${l.slug}/oembed.json`] = first;
+    }
+    for (const f of figures) oembeds[oembedPath(l.slug, f)] = oembed(l, f, base);
     inputs[`lessons/${l.slug}`] = file;
   }
-  return { inputs, lessons };
+  writeFileSync(inputs.home, homePage(lessons, facts, site));
+  return { inputs, lessons, oembeds };
 }
 
 /**

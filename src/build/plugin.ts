@@ -1,23 +1,24 @@
 /**
  * The vite plugin that turns lessons/<slug>/ folders into pages: it writes
  * the generated HTML before vite reads its inputs, regenerates on edits in
- * dev, puts the CSP on built pages, and emits each lesson's oembed.json.
+ * dev, puts the CSP on built pages, and emits the oEmbed documents (each
+ * lesson's oembed.json and one per figure, lessons/<slug>/oembed/<figure>.json).
  */
-import { readFileSync } from 'node:fs';
-import { join, relative } from 'node:path';
+import { relative } from 'node:path';
 import type { Plugin } from 'vite';
 import { writeKitPages, writePages } from './pages.ts';
 
 export function lessonsPlugin(root: string): Plugin {
-  const courseUrl = process.env.COURSE_URL ?? '../../';
-  let lessons: ReturnType<typeof writePages>['lessons'] = [];
+  const courseUrl = process.env.COURSE_URL;
+  let oembeds: Record<string, string> = {};
   let csp = true;
   return {
     name: 'basic-animation-lessons',
     config(_, env) {
       csp = env.command === 'build';
       const generated = writePages(root, courseUrl, csp);
-      lessons = generated.lessons;
+      oembeds = generated.oembeds;
+      if (csp && !courseUrl && !process.env.VITEST) console.warn('COURSE_URL is not set: the oEmbed documents carry relative iframe URLs, which embedding sites cannot use.');
       // Kit test pages (e2e/kit/*.ts) only for the e2e build, never for the published site.
       const kit = process.env.COURSE_KIT_PAGES === '1' ? writeKitPages(root, csp) : {};
       return { build: { rollupOptions: { input: { ...generated.inputs, ...kit } } } };
@@ -28,7 +29,7 @@ export function lessonsPlugin(root: string): Plugin {
         // What `source:` listings read: lesson prose and files, core modules, shaders.
         if (!/^lessons\/[^/]+\/[^/]+\.(md|ts|glsl)$/.test(rel) && !/^src\/core\/.+\.ts$/.test(rel) && !/^src\/render\/.+\.glsl$/.test(rel)) return;
         try {
-          lessons = writePages(root, courseUrl, csp).lessons;
+          oembeds = writePages(root, courseUrl, csp).oembeds;
           server.ws.send({ type: 'full-reload' });
         } catch (e) {
           server.config.logger.error((e as Error).message);
@@ -38,9 +39,8 @@ export function lessonsPlugin(root: string): Plugin {
       server.watcher.on('add', regenerate);
     },
     generateBundle() {
-      for (const l of lessons) {
-        const fileName = `lessons/${l.slug}/oembed.json`;
-        this.emitFile({ type: 'asset', fileName, source: readFileSync(join(root, fileName), 'utf8') });
+      for (const [fileName, source] of Object.entries(oembeds)) {
+        this.emitFile({ type: 'asset', fileName, source });
       }
     },
   };

@@ -3,11 +3,17 @@
  * overlay, positioned through the CSSOM (allowed by the strict CSP), never
  * drawn into the WebGL canvas. aria-hidden: the figure's description and
  * readouts carry the same information for screen readers.
+ *
+ * Positions are percentages of the overlay, so the labels stay on their points
+ * when the picture is shown at another size: the print still (print.ts) is the
+ * canvas's image scaled to the printed page's width.
  */
 export class Labels {
   private readonly layer: HTMLElement;
   private readonly spans: HTMLSpanElement[] = [];
   private used = 0;
+  private width = 0;
+  private height = 0;
 
   constructor(host: HTMLElement) {
     this.layer = document.createElement('div');
@@ -19,6 +25,8 @@ export class Labels {
   /** Call before placing this frame's labels. */
   begin(): void {
     this.used = 0;
+    this.width = this.layer.clientWidth;
+    this.height = this.layer.clientHeight;
   }
 
   /** A label at CSS pixel (x, y) from the canvas top left. */
@@ -32,7 +40,13 @@ export class Labels {
     if (span.textContent !== text) span.textContent = text;
     const cls = `figure-label ${className}`.trim();
     if (span.className !== cls) span.className = cls;
-    span.style.transform = `translate(${Math.round(x)}px, ${Math.round(y)}px)`;
+    if (this.width > 0 && this.height > 0) {
+      span.style.left = `${((Math.round(x) / this.width) * 100).toFixed(3)}%`;
+      span.style.top = `${((Math.round(y) / this.height) * 100).toFixed(3)}%`;
+    } else {
+      span.style.left = `${Math.round(x)}px`;
+      span.style.top = `${Math.round(y)}px`;
+    }
     span.hidden = false;
     this.used++;
   }

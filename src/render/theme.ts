@@ -1,9 +1,12 @@
 /**
  * Colours shared by every figure, chosen to stay distinct for the common
- * colour-vision deficiencies (Okabe–Ito palette) and to read on the
- * light figure background.
+ * colour-vision deficiencies (Okabe–Ito palette). Two themes: light, and a
+ * dark one for readers whose system asks for it (prefers-color-scheme), with
+ * the hues kept and the lightness turned so every colour keeps its contrast
+ * against its own background (tests/render/theme.test.ts). Scenes read
+ * `palette` when they are built, so a page follows the theme it loaded with.
  */
-export const palette = {
+export const lightPalette = {
   background: 0xf7f7f4,
   grid: 0xdedcd6,
   axis: 0x8a877f,
@@ -18,7 +21,45 @@ export const palette = {
   yellow: 0xf0e442,
 } as const;
 
+export type Palette = { readonly [K in keyof typeof lightPalette]: number };
+
+export const darkPalette: Palette = {
+  background: 0x1d1c1a,
+  grid: 0x3a3833,
+  axis: 0x8f8b82,
+  ink: 0xf4f2ec,
+  muted: 0x8a867c,
+  blue: 0x3fa2e6,
+  orange: 0xe69f00,
+  green: 0x1fb98c,
+  vermillion: 0xf0751f,
+  purple: 0xd98cb8,
+  sky: 0x7cc6f0,
+  yellow: 0xf0e442,
+};
+
+/** The reader's theme when this module loaded: dark where the system prefers it (never in Node). */
+export const theme: 'light' | 'dark' =
+  typeof window !== 'undefined' && window.matchMedia?.('(prefers-color-scheme: dark)').matches ? 'dark' : 'light';
+
+export const palette: Palette = theme === 'dark' ? darkPalette : lightPalette;
+
 /** CSS form of a palette colour, for plots and HTML legends. */
 export function css(color: number): string {
   return `#${color.toString(16).padStart(6, '0')}`;
+}
+
+/** WCAG relative luminance of a 0xrrggbb colour. */
+export function luminance(color: number): number {
+  const lin = (c: number) => {
+    const s = c / 255;
+    return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4;
+  };
+  return 0.2126 * lin((color >> 16) & 255) + 0.7152 * lin((color >> 8) & 255) + 0.0722 * lin(color & 255);
+}
+
+/** WCAG contrast ratio of two colours, 1 to 21. */
+export function contrast(a: number, b: number): number {
+  const [hi, lo] = [luminance(a), luminance(b)].sort((x, y) => y - x);
+  return (hi + 0.05) / (lo + 0.05);
 }

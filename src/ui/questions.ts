@@ -1,11 +1,49 @@
 /**
  * Predict-then-reveal questions: the HTML comes from the build (readable and
- * revealable without JavaScript); this adds checking with feedback per answer.
+ * revealable without JavaScript); this adds checking with feedback per answer,
+ * and remembers the answers checked (progress.ts) so a reload shows them again.
  */
 import { parseNumber } from './params';
+import { browserStorage, clearProgress, loadProgress, progressText, saveAnswer, type StorageLike } from './progress';
 
-export function enhanceQuestions(root: ParentNode): void {
-  for (const q of root.querySelectorAll<HTMLElement>('section.question')) {
+/** `root` is the lesson's <main> (its data-lesson names the lesson whose answers are kept). */
+export function enhanceQuestions(root: ParentNode, storage: StorageLike | null = browserStorage()): void {
+  const lesson = (root as HTMLElement).dataset?.lesson;
+  const stored = lesson ? loadProgress(storage, lesson) : {};
+  const all = [...root.querySelectorAll<HTMLElement>('section.question')];
+  const line = root.querySelector<HTMLElement>('[data-lesson-progress]');
+  const paintLine = () => {
+    if (!line || !lesson) return;
+    const text = progressText(loadProgress(storage, lesson), all.length);
+    line.hidden = text === '';
+    if (text === '') return;
+    line.textContent = `Your answers here: ${text}. `;
+    const forget = document.createElement('button');
+    forget.type = 'button';
+    forget.className = 'progress-clear';
+    forget.textContent = 'Forget my answers';
+    forget.addEventListener('click', () => {
+      clearProgress(storage, lesson);
+      for (const q of all) {
+        delete q.dataset.state;
+        const r = q.querySelector('.question-result');
+        if (r) r.textContent = '';
+        for (const f of q.querySelectorAll<HTMLElement>('[data-feedback]')) f.hidden = true;
+        for (const i of q.querySelectorAll<HTMLInputElement>('input')) {
+          if (i.type === 'radio') i.checked = false;
+          else i.value = '';
+        }
+      }
+      paintLine();
+    });
+    line.append(forget);
+  };
+  const remember = (q: HTMLElement, right: boolean, value: string) => {
+    if (!lesson || !q.id) return;
+    saveAnswer(storage, lesson, q.id, { right, value });
+    paintLine();
+  };
+  for (const q of all) {
     const check = q.querySelector<HTMLButtonElement>('.question-check');
     const result = q.querySelector<HTMLElement>('.question-result');
     if (!check || !result) continue;
@@ -26,7 +64,14 @@ export function enhanceQuestions(root: ParentNode): void {
         if (feedback && feedback.textContent) feedback.hidden = false;
         const ok = picked.dataset.correct === 'true';
         show(ok ? 'Right.' : 'Not quite. Try again, or reveal the answer below.', ok);
+        remember(q, ok, picked.value);
       });
+      const before = stored[q.id];
+      const radio = before && q.querySelector<HTMLInputElement>(`input[type=radio][value="${CSS.escape(before.value)}"]`);
+      if (radio) {
+        radio.checked = true;
+        check.click();
+      }
     } else {
       const input = q.querySelector<HTMLInputElement>('input[type=text]');
       const answer = Number(q.dataset.answer);
@@ -37,13 +82,21 @@ export function enhanceQuestions(root: ParentNode): void {
           show('Type a number, such as 0.5 or -2.', false);
           return;
         }
-        if (Math.abs(x - answer) <= tol) show(`Right: ${x} is within ${tol} of the answer.`, true);
+        const ok = Math.abs(x - answer) <= tol;
+        if (ok) show(`Right: ${x} is within ${tol} of the answer.`, true);
         else show(`${x} is too ${x > answer ? 'high' : 'low'}. Try again, or reveal the answer below.`, false);
+        remember(q, ok, input?.value ?? '');
       };
       check.addEventListener('click', run);
       input?.addEventListener('keydown', (e) => {
         if (e.key === 'Enter') run();
       });
+      const before = stored[q.id];
+      if (before && input) {
+        input.value = before.value;
+        run();
+      }
     }
   }
+  paintLine();
 }
