@@ -193,6 +193,33 @@ test('rotation kernels: ours vs gl-matrix vs three.js (prints only)', () => {
     },
   ]);
 
+  // The same conversions fed plain number[] matrices, as a harness that builds its inputs with array literals does (three's
+  // Matrix4.elements is a plain array too). Measured after the Float64Array group, so from here on the functions' call
+  // sites have seen both array kinds: the cost of sharing one function between kinds shows here, not above.
+  const plainM: number[][] = ourM.map((m) => Array.from(m));
+  groups.push([
+    'rotation matrix → quaternion, plain number[] inputs (call sites now see two array kinds)',
+    compare([
+      ['ours fromMat3 (checked), number[]', (i) => {
+        for (let k = i * INNER, e = k + INNER; k < e; k++) fromMat3(ourOutQ, plainM[k & MASK]);
+        consume(ourOutQ[0]);
+      }],
+      ['ours fromMat3Unchecked, number[]', (i) => {
+        for (let k = i * INNER, e = k + INNER; k < e; k++) fromMat3Unchecked(ourOutQ, plainM[k & MASK]);
+        consume(ourOutQ[0]);
+      }],
+      ['ours fromMat3Unchecked, Float64Array again', (i) => {
+        for (let k = i * INNER, e = k + INNER; k < e; k++) fromMat3Unchecked(ourOutQ, ourM[k & MASK]);
+        consume(ourOutQ[0]);
+      }],
+      ['three Quaternion.setFromRotationMatrix(Matrix4)', (i) => {
+        for (let k = i * INNER, e = k + INNER; k < e; k++) thOutQ.setFromRotationMatrix(thM[k & MASK]);
+        consume(thOutQ.x);
+      }],
+    ]),
+    { note: ['validates, normalizes', 'no validation', 'polymorphic now', 'elements: a plain array'] },
+  ]);
+
   groups.push([
     'slerp (shortest path)',
     compare([

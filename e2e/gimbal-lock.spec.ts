@@ -147,4 +147,20 @@ test('the full page: Euler paths against slerp, and δ away from lock', async ({
     expect(degrees((await readout(page, 'paths', 'slerp turns in all')).value)).toBeCloseTo(20, 0);
     expect(degrees((await readout(page, 'paths', 'start → end (one turn)')).value)).toBeCloseTo(20, 0);
   });
+
+  await test.step('another interpolation order keeps the two ends and slerp, and changes only the Euler path', async () => {
+    await resetToDefaults(page);
+    const read = async () => ({
+      ends: (await readout(page, 'paths', 'start → end (one turn)')).value,
+      slerp: (await readout(page, 'paths', 'slerp turns in all')).value,
+      euler: (await readout(page, 'paths', 'Euler path turns in all')).value,
+    });
+    const before = await read();
+    await set(page, { pathSeq: 'zyx' });
+    const after = await read();
+    expect(after.ends).toBe(before.ends);
+    expect(after.slerp).toBe(before.slerp);
+    expect(after.euler).not.toBe(before.euler);
+    expect((await readout(page, 'paths', 'interpolated angles (zyx)')).value).toContain('→');
+  });
 });

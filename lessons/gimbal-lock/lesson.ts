@@ -17,6 +17,9 @@ import {
   axisLetterOfRing,
   endAngles,
   eulerOrientationAt,
+  interpolationSequenceOf,
+  KEY_ORDER,
+  keysInSequence,
   sequenceOf,
   setAngles,
   slerpOrientationAt,
@@ -32,6 +35,13 @@ for (const s of EULER_SEQUENCES) {
   sequenceOptions[s] = s === s.toLowerCase() ? `${s} · fixed axes (extrinsic)` : `${s} · moving axes (intrinsic)`;
 }
 
+/** The paths figure's interpolation order: the keys' own, or any of the twelve for the same two orientations. */
+// Moving-axes orders first: the keys default to fixed-axes xyz, and the first alternative should show a different path.
+const pathSequenceOptions: Record<string, string> = { [KEY_ORDER]: 'the keys’ order (the rotation order above)' };
+for (const intrinsic of [true, false]) {
+  for (const s of EULER_SEQUENCES) if ((s === s.toUpperCase()) === intrinsic) pathSequenceOptions[s] = sequenceOptions[s];
+}
+
 const params = {
   seq: { type: 'select', label: 'Rotation order', options: sequenceOptions, default: 'xyz' },
   a1: angleParam('First angle', 30),
@@ -45,6 +55,7 @@ const params = {
   to1: angleParam('End: first angle', 120),
   to2: angleParam('End: middle angle', 60, { min: -90, max: 90 }),
   to3: angleParam('End: third angle', 150),
+  pathSeq: { type: 'select', label: 'Interpolate the angles in the order', options: pathSequenceOptions, default: KEY_ORDER },
   fin: { type: 'checkbox', label: 'Also trace the fin (shows the twist)', default: false },
 } as const;
 
@@ -57,6 +68,18 @@ const sB = new Float64Array(3);
 const sQ = new Float64Array(4);
 const sR = new Float64Array(4);
 const sAxis = new Float64Array(3);
+const sC = new Float64Array(3);
+const sD = new Float64Array(3);
+
+/** The paths figure's keys (sA, sB in the rotation order) and the same orientations in the interpolation order (sC, sD). */
+function pathKeys(p: P): { seq: EulerSequence; iseq: EulerSequence } {
+  const seq = sequenceOf(p);
+  const iseq = interpolationSequenceOf(p);
+  startAngles(sA, p);
+  endAngles(sB, p);
+  keysInSequence(sC, sD, sA, sB, seq, iseq);
+  return { seq, iseq };
+}
 
 
 function ringOrder(seq: EulerSequence): string {
@@ -68,18 +91,18 @@ const tAxis = Float64Array.from({ length: PLOT_SAMPLES }, (_, i) => i / (PLOT_SA
 
 /** Angular speed (degrees per unit t) by central differences of sampled orientations: honest about what the figure shows. */
 function angularSpeeds(p: P): { euler: Float64Array; slerp: Float64Array } {
-  const seq = sequenceOf(p);
-  startAngles(sA, p);
-  endAngles(sB, p);
+  const { seq, iseq } = pathKeys(p);
   const out = { euler: new Float64Array(PLOT_SAMPLES), slerp: new Float64Array(PLOT_SAMPLES) };
   const h = 1e-3;
   for (const method of ['euler', 'slerp'] as const) {
-    const at = method === 'euler' ? eulerOrientationAt : slerpOrientationAt;
+    const euler = method === 'euler';
+    const at = euler ? eulerOrientationAt : slerpOrientationAt;
+    const [k0, k1, s] = euler ? [sC, sD, iseq] : [sA, sB, seq];
     for (let i = 0; i < PLOT_SAMPLES; i++) {
       const ta = Math.max(0, tAxis[i] - h);
       const tb = Math.min(1, tAxis[i] + h);
-      at(sQ, sA, sB, seq, ta);
-      at(sR, sA, sB, seq, tb);
+      at(sQ, k0, k1, s, ta);
+      at(sR, k0, k1, s, tb);
       out[method][i] = angleBetween(sQ, sR) / (tb - ta) / DEG;
     }
   }
@@ -115,6 +138,10 @@ export default defineLesson({
         if (flip) for (let i = 0; i < 3; i++) sAxis[i] = -sAxis[i];
         return [
           { label: 'degrees of freedom', value: String(dof), emphasis: dof === 2 },
+          {
+            label: 'angles the rings turn (sliders with δ)',
+            value: `${formatAngle(sA[0])}, ${formatAngle(sA[1])}, ${formatAngle(sA[2])}`,
+          },
           { label: 'rings, outer → inner', value: ringOrder(seq) },
           {
             label: 'axes that coincide',
@@ -133,8 +160,8 @@ export default defineLesson({
       title: 'Interpolating Euler angles against slerp',
       description:
         'Two views of the same motion from a start to an end orientation. Left: the three Euler angles are interpolated each on its own; right: slerp interpolates the orientation along the shortest great arc. ' +
-        'On a guide sphere, dots at equal steps of time trace the path of the object’s nose; the Euler path bends away from the great arc and its dots are unevenly spaced, the slerp path is a great arc with even dots.',
-      controls: ['t', 'seq', 'from1', 'from2', 'from3', 'to1', 'to2', 'to3', 'fin'],
+        'On a guide sphere, dots at equal steps of time trace the path of the object’s nose; the Euler path wanders and its dots are unevenly spaced, while on the slerp side the nose moves along an arc of a circle around the drawn slerp axis with evenly spaced dots (a great circle of the sphere only when the nose is at right angles to that axis).',
+      controls: ['t', 'seq', 'pathSeq', 'from1', 'from2', 'from3', 'to1', 'to2', 'to3', 'fin'],
       scene: createPathsScene,
       plots: [
         {
@@ -166,17 +193,17 @@ export default defineLesson({
         },
       ],
       readouts: (p) => {
-        const seq = sequenceOf(p);
-        startAngles(sA, p);
-        endAngles(sB, p);
+        const { seq, iseq } = pathKeys(p);
         eulerToQuat(sQ, sA, seq);
         eulerToQuat(sR, sB, seq);
         const between = angleBetween(sQ, sR);
-        const eulerTurn = totalTurn('euler', sA, sB, seq, 240);
-        eulerOrientationAt(sQ, sA, sB, seq, p.t);
+        const eulerTurn = totalTurn('euler', sC, sD, iseq, 240);
+        eulerOrientationAt(sQ, sC, sD, iseq, p.t);
         slerpOrientationAt(sR, sA, sB, seq, p.t);
         const apart = angleBetween(sQ, sR);
+        const fmt = (a: Float64Array) => `${formatAngle(a[0], 0)}, ${formatAngle(a[1], 0)}, ${formatAngle(a[2], 0)}`;
         return [
+          { label: `interpolated angles (${iseq})`, value: `${fmt(sC)} → ${fmt(sD)}` },
           { label: 'start → end (one turn)', value: formatAngle(between) },
           { label: 'Euler path turns in all', value: formatAngle(eulerTurn), emphasis: eulerTurn > between + 0.5 * DEG },
           { label: 'slerp turns in all', value: formatAngle(totalTurn('slerp', sA, sB, seq, 240)) },

@@ -10,6 +10,7 @@ import {
   isEulerSequence,
   lockCompensation,
   parseSequence,
+  quatToEuler,
   type EulerSequence,
 } from '../../src/core/euler';
 import { angleBetween, conjugate, multiply, toAxisAngle } from '../../src/core/quaternion';
@@ -24,6 +25,42 @@ export function sequenceOf(p: { seq: string }): EulerSequence {
 
 export type GimbalParams = Pick<Params, 'seq' | 'a1' | 'a2' | 'a3' | 'comp'>;
 export type PathParams = Pick<Params, 'seq' | 'from1' | 'from2' | 'from3' | 'to1' | 'to2' | 'to3'>;
+
+/** The value of the paths figure's "interpolate in" select that keeps the keys' own order and angles. */
+export const KEY_ORDER = 'keys';
+
+/** The order the paths figure interpolates in: the keys' order, or the one chosen in the select. */
+export function interpolationSequenceOf(p: { seq: string; pathSeq?: string }): EulerSequence {
+  return p.pathSeq !== undefined && isEulerSequence(p.pathSeq) ? p.pathSeq : sequenceOf(p);
+}
+
+const sKeyQ = new Float64Array(4);
+
+/**
+ * The keys rewritten in another order, for the same two orientations: the
+ * start and end triples a0, a1 (radians, in `seq`) become b0, b1 in `pathSeq`
+ * (quatToEuler of the orientation each key gives). Only the path between the
+ * keys changes. With pathSeq = seq the triples are copied unchanged, so keys
+ * such as 170° → −170° keep their (long) way. b0, b1 may alias a0, a1.
+ */
+export function keysInSequence(
+  b0: Float64Array,
+  b1: Float64Array,
+  a0: ArrayLike<number>,
+  a1: ArrayLike<number>,
+  seq: EulerSequence,
+  pathSeq: EulerSequence,
+): void {
+  if (pathSeq === seq) {
+    for (let i = 0; i < 3; i++) {
+      b0[i] = a0[i];
+      b1[i] = a1[i];
+    }
+    return;
+  }
+  quatToEuler(b0, eulerToQuat(sKeyQ, a0, seq), pathSeq);
+  quatToEuler(b1, eulerToQuat(sKeyQ, a1, seq), pathSeq);
+}
 
 /** Three slider angles (degrees) as radians in out. */
 function radians(out: Float64Array, first: number, middle: number, third: number): Float64Array {

@@ -148,8 +148,11 @@ export function createGimbalScene(ctx: SceneContext<GimbalParams>) {
           placeAlong(r.pins[1], v, (pinIn + pinOut) / 2, 1, pinOut - pinIn);
           const slot = angleSlotOfRing(seq, n);
           const value = formatDegrees(Math.round(angles[slot] / DEG));
-          ringText[n] = `${RING_NAME[n]}: ${axisLetterOfRing(seq, n)} · ${ORDINAL[slot]} angle ${value}`;
-          shortText[n] = `${axisLetterOfRing(seq, n)} · ${ORDINAL[slot]} ${value}`;
+          // With a compensation the ring turns to the slider's angle plus or minus δ: say so, so the two numbers agree.
+          const shift = Math.round((angles[slot] - original[slot]) / DEG);
+          const withDelta = shift === 0 ? '' : ` (slider ${formatDegrees(Math.round(original[slot] / DEG))} ${shift > 0 ? '+' : '−'} δ)`;
+          ringText[n] = `${RING_NAME[n]}: ${axisLetterOfRing(seq, n)} · ${ORDINAL[slot]} angle ${value}${withDelta}`;
+          shortText[n] = `${axisLetterOfRing(seq, n)} · ${ORDINAL[slot]} ${value}${shift === 0 ? '' : shift > 0 ? ' (+δ)' : ' (−δ)'}`;
         }
         // Base posts along the outer axis (a world axis: it never moves).
         const outerAxis = BASIS[info.intrinsicAxes[0]];

@@ -14,9 +14,19 @@ import { Markers } from '../../src/render/markers';
 import type { SceneContext } from '../../src/render/stage';
 import { palette } from '../../src/render/theme';
 import type { Params } from './lesson';
-import { endAngles, eulerOrientationAt, sequenceOf, slerpAxis, slerpOrientationAt, startAngles, type PathParams } from './model';
+import {
+  endAngles,
+  eulerOrientationAt,
+  interpolationSequenceOf,
+  keysInSequence,
+  sequenceOf,
+  slerpAxis,
+  slerpOrientationAt,
+  startAngles,
+  type PathParams,
+} from './model';
 
-type P = PathParams & Pick<Params, 't' | 'fin'>;
+type P = PathParams & Pick<Params, 't' | 'fin' | 'pathSeq'>;
 
 /** Samples along each path (equal steps of t). */
 const SAMPLES = 121;
@@ -67,6 +77,10 @@ export function createPathsScene(ctx: SceneContext<P>) {
 
     const a0 = new Float64Array(3);
     const a1 = new Float64Array(3);
+    // The same two orientations in the order the angles are interpolated in.
+    const b0 = new Float64Array(3);
+    const b1 = new Float64Array(3);
+    let iseq: EulerSequence = 'xyz';
     const q = new Float64Array(4);
     const pt = new Float64Array(3);
     // Sampled paths, [x, y, z] per sample: nose and fin, for each method.
@@ -83,7 +97,7 @@ export function createPathsScene(ctx: SceneContext<P>) {
 
     /** A point of the object (p, on the sphere) at time t along the given method's interpolation. */
     const pointAt = (out: Float64Array, method: Method, seq: EulerSequence, t: number, p: readonly number[]) => {
-      if (method === 'euler') return eulerPathPoint(out, a0, a1, seq, t, p);
+      if (method === 'euler') return eulerPathPoint(out, b0, b1, iseq, t, p);
       slerpOrientationAt(q, a0, a1, seq, t);
       return rotatePoint(out, q, p);
     };
@@ -139,17 +153,19 @@ export function createPathsScene(ctx: SceneContext<P>) {
         const seq = sequenceOf(p);
         startAngles(a0, p);
         endAngles(a1, p);
-        // Resample the paths only when the keys or the order change (not when t ticks).
-        let changed = seq !== keySeq;
+        // Resample the paths only when the keys or an order change (not when t ticks).
+        let changed = seq !== keySeq || interpolationSequenceOf(p) !== iseq;
         for (let i = 0; i < 3; i++) changed ||= a0[i] !== keyAngles[i] || a1[i] !== keyAngles[i + 3];
         if (changed) {
           keySeq = seq;
+          iseq = interpolationSequenceOf(p);
+          keysInSequence(b0, b1, a0, a1, seq, iseq);
           keyAngles.set(a0, 0);
           keyAngles.set(a1, 3);
           samplePaths(seq);
         }
         for (const panel of panels) {
-          if (panel.method === 'euler') eulerOrientationAt(q, a0, a1, seq, p.t);
+          if (panel.method === 'euler') eulerOrientationAt(q, b0, b1, iseq, p.t);
           else slerpOrientationAt(q, a0, a1, seq, p.t);
           orient(panel.object, q);
           rotatePoint(pt, q, NOSE);

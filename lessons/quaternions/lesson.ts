@@ -19,7 +19,11 @@ import {
   num,
   POINT,
   Products,
+  negate,
+  pureQuat,
   quat,
+  sameComponents,
+  sandwich,
   vec,
 } from './model';
 import './quaternions.css';
@@ -84,13 +88,12 @@ const buf = {
   q2: new Float64Array(4),
   q12: new Float64Array(4),
   q21: new Float64Array(4),
+  neg: new Float64Array(4),
+  pure: new Float64Array(4),
+  left: new Float64Array(4),
+  both: new Float64Array(4),
 };
 
-/** Whether two quaternions have the same four components (to round-off). */
-function sameComponents(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
-  for (let i = 0; i < 4; i++) if (Math.abs(a[i] - b[i]) > 1e-12) return false;
-  return true;
-}
 
 export default defineLesson({
   id: 'quaternions',
@@ -108,12 +111,14 @@ export default defineLesson({
         const inv = inverse(buf.inv, pr.q1);
         const check = multiply(buf.check, pr.q1, inv);
         const commute = sameComponents(pr.q12, pr.q21);
+        const sameRotation = commute || sameComponents(pr.q12, negate(buf.neg, pr.q21));
         return [
           { label: 'q1 (s; x, y, z)', value: quat(pr.q1) },
           { label: 'q2 (s; x, y, z)', value: quat(pr.q2) },
           { label: 'q1·q2', value: quat(pr.q12) },
           { label: 'q2·q1', value: quat(pr.q21) },
           { label: 'q1·q2 = q2·q1?', value: commute ? 'yes, they commute' : 'no: they differ' },
+          { label: 'the same rotation?', value: sameRotation ? (commute ? 'yes' : 'yes: q1·q2 = −q2·q1') : 'no' },
           { label: '|q1| |q2| = |q1·q2|', value: `${num(norm(pr.q1))} × ${num(norm(pr.q2))} = ${num(norm(pr.q12))}` },
           { label: 'q1⁻¹ = q̄1 / |q1|²', value: quat(inv) },
           { label: 'q1 · q1⁻¹', value: quat(check) },
@@ -140,6 +145,9 @@ export default defineLesson({
           { label: 'C = 2 s (v × p)', value: vec(c) },
           { label: 'p′ = A + B + C', value: vec(r) },
           { label: '|p| = |p′|', value: `${num(Math.hypot(POINT[0], POINT[1], POINT[2]))} = ${num(Math.hypot(r[0], r[1], r[2]))}` },
+          // The half angle: one side leaves the pure quaternions, the sandwich comes back to them.
+          { label: 'one side only: q p', value: quat(multiply(buf.left, q, pureQuat(buf.pure, POINT))) },
+          { label: 'both sides: q p q̄', value: quat(sandwich(buf.both, q, POINT)) },
         ];
       },
     },
@@ -185,7 +193,7 @@ export default defineLesson({
     spin: {
       title: 'Integrating a spin, one time step at a time',
       description:
-        'Three copies of an object spin about the same tilted axis. Left, the true orientation, the exact rotation by the rate times the time. Middle, an integrator that adds half of omega times q times dt to q each step and never normalises: the quaternion grows and the object, rotated by the sandwich, grows with it. Right, the same steps normalised after each one: the size stays, but each step turns a little less than it should, so it lags the truth. With gyroscope noise, both integrators see the true rate plus seeded random noise and drift away from the truth. A plot shows the angle between the integrated and the true orientation against time.',
+        'Three copies of an object spin about the same tilted axis. Left (top on a narrow screen), the true orientation, the exact rotation by the rate times the time. Middle, an integrator that adds half of omega times q times dt to q each step and never normalises: the quaternion grows and the object, rotated by the sandwich, grows with it (drawn at most 1.8 times its size; a label gives the true factor). Right (bottom), the same steps normalised after each one: the size stays, but each step turns a little less than it should, so it lags the truth. With gyroscope noise, both integrators see the true rate plus seeded random noise and drift away from the truth. A plot shows the angle between the integrated and the true orientation against time.',
       controls: ['spinTime', 'spinRate', 'spinSteps', 'spinNoise', 'spinSeed'],
       clock: { param: 'spinTime', duration: SPIN_SECONDS },
       scene: createSpinScene,

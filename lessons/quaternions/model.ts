@@ -9,6 +9,7 @@
 import { DEG, directionFromAzimuthElevation } from '../../src/core/angles';
 import {
   angleBetween,
+  conjugate,
   equalsRotation,
   fromAxisAngle,
   fromMat3,
@@ -191,3 +192,36 @@ export function quat(q: ArrayLike<number>, digits = 3): string {
 export const vec = (v: ArrayLike<number>, digits = 2): string => formatTuple(v, digits);
 
 export const COMPONENT_NAMES = ['x', 'y', 'z', 's'] as const;
+
+/** Whether two quaternions have the same four components (to round-off, 1e-12). */
+export function sameComponents(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
+  for (let i = 0; i < 4; i++) if (Math.abs(a[i] - b[i]) > 1e-12) return false;
+  return true;
+}
+
+/** −q, written into out. Returns out. */
+export function negate(out: Float64Array, q: ArrayLike<number>): Float64Array {
+  for (let i = 0; i < 4; i++) out[i] = -q[i];
+  return out;
+}
+
+/** The point p as the pure quaternion (0, p), [x, y, z, w] order. Returns out. */
+export function pureQuat(out: Float64Array, p: ArrayLike<number>): Float64Array {
+  out[0] = p[0];
+  out[1] = p[1];
+  out[2] = p[2];
+  out[3] = 0;
+  return out;
+}
+
+const sandwichScratch = new Float64Array(4);
+const conjScratch = new Float64Array(4);
+
+/**
+ * The two full products q p q̄ (p as a pure quaternion), as the lesson writes
+ * them, for the half-angle readouts; rotatePoint is the fast form. Returns out.
+ */
+export function sandwich(out: Float64Array, q: ArrayLike<number>, p: ArrayLike<number>): Float64Array {
+  multiply(sandwichScratch, q, pureQuat(out, p));
+  return multiply(out, sandwichScratch, conjugate(conjScratch, q)) as Float64Array;
+}

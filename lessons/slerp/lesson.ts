@@ -3,14 +3,14 @@
  * the three figures. The math is in src/core/slerp.ts and src/core/quaternion.ts.
  */
 import { dot } from '../../src/core/quaternion';
-import { angleTurned, angularSpeed, quatNormAt, slerpBranch, slerpOmega, type InterpolationMethod } from '../../src/core/slerp';
+import { angleTurned, angularSpeed, slerpBranch, slerpOmega, type InterpolationMethod } from '../../src/core/slerp';
 import { css } from '../../src/render/theme';
 import { DEG } from '../../src/core/angles';
 import { formatNumber } from '../../src/ui/format';
 import { defineLesson, type PlotSeries } from '../../src/ui/lesson';
 import { angleParam, azimuthParam, elevationParam, timeParam } from '../../src/ui/param-builders';
 import type { ParamValues } from '../../src/ui/params';
-import { BRANCH_TEXT, deg, endpoints, METHOD_COLOR, START_OPTIONS } from './model';
+import { BRANCH_TEXT, deg, endpoints, METHOD_COLOR, quatNormAt, START_OPTIONS } from './model';
 import { createArcScene } from './scene-arc';
 import { createCompareScene } from './scene-compare';
 import { createCoverScene } from './scene-cover';

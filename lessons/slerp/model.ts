@@ -5,7 +5,7 @@
  */
 import { DEG, directionFromAzimuthElevation } from '../../src/core/angles';
 import { fromAxisAngle, identity, multiply, type Quat } from '../../src/core/quaternion';
-import type { InterpolationMethod, SlerpBranch } from '../../src/core/slerp';
+import { interpolate, type InterpolationMethod, type SlerpBranch } from '../../src/core/slerp';
 import { palette } from '../../src/render/theme';
 import { formatAngle } from '../../src/ui/format';
 import type { Params } from './lesson';
@@ -73,3 +73,25 @@ export const BRANCH_TEXT: Readonly<Record<SlerpBranch, string>> = {
 
 /** An angle given in radians, shown in degrees ("85.0°"). */
 export const deg = (rad: number, digits = 1) => formatAngle(rad, digits);
+
+const normScratch = new Float64Array(4);
+
+/**
+ * Norm of the raw interpolant at t, for the plot: lerp's chord shrinks in the
+ * middle (to cos(ω/2) at t = ½ for unit inputs), nlerp's and slerp's stay 1.
+ * shortestPath as in {@link interpolate}.
+ */
+export function quatNormAt(
+  method: InterpolationMethod,
+  a: ArrayLike<number>,
+  b: ArrayLike<number>,
+  t: number,
+  shortestPath = true,
+): number {
+  interpolate(normScratch, method, a, b, t, shortestPath);
+  const x = normScratch[0];
+  const y = normScratch[1];
+  const z = normScratch[2];
+  const w = normScratch[3];
+  return Math.sqrt(x * x + y * y + z * z + w * w);
+}

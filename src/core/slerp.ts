@@ -37,7 +37,7 @@ export const SLERP_NLERP_THRESHOLD = 1e-6;
  */
 export const PARALLEL_EPSILON = EPS64;
 
-// Scratch for angleTurned / quatNormAt (never escapes; no allocation per call).
+// Scratch for angleTurned (never escapes; no allocation per call).
 const scratch = new Float64Array(4);
 
 /**
@@ -391,26 +391,6 @@ export function angularSpeed(
   const u = 1 - t;
   const c2 = u * u + 2 * u * t * d + t * t;
   return (2 * sinOmega) / c2;
-}
-
-/**
- * Norm of the raw interpolant at t, for the plot: lerp's chord shrinks in the
- * middle (to cos(ω/2) at t = ½ for unit inputs), nlerp's and slerp's stay 1.
- * shortestPath as in {@link interpolate}.
- */
-export function quatNormAt(
-  method: InterpolationMethod,
-  a: ArrayLike<number>,
-  b: ArrayLike<number>,
-  t: number,
-  shortestPath = true,
-): number {
-  interpolate(scratch, method, a, b, t, shortestPath);
-  const x = scratch[0];
-  const y = scratch[1];
-  const z = scratch[2];
-  const w = scratch[3];
-  return Math.sqrt(x * x + y * y + z * z + w * w);
 }
 
 /**

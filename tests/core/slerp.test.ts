@@ -12,7 +12,6 @@ import {
   interpolate,
   lerp,
   nlerp,
-  quatNormAt,
   slerp,
   slerpBranch,
   slerpOmega,
@@ -492,34 +491,6 @@ describe('angularSpeed', () => {
           sum += w * angularSpeed('nlerp', qa, qb, i / N);
         }
         expect(Math.abs(sum / (3 * N) - 2 * slerpOmega(qa, qb))).toBeLessThan(1e-5);
-      }),
-      FC_PARAMS,
-    );
-  });
-});
-
-describe('quatNormAt', () => {
-  it('lerp shrinks to cos(ω/2) at ½; nlerp and slerp stay 1', () => {
-    const a = Q.fromValues(0, 0, 0, 1);
-    const b = Q.fromAxisAngle(Q.create(), [0, 0, 1], 2); // ω = 1
-    expect(quatNormAt('lerp', a, b, 0.5)).toBeCloseTo(Math.cos(0.5), 14);
-    expect(quatNormAt('lerp', a, b, 0)).toBe(1);
-    expect(quatNormAt('lerp', a, b, 1)).toBeCloseTo(1, 15);
-    for (const t of [0, 0.3, 0.5, 1]) {
-      expect(quatNormAt('nlerp', a, b, t)).toBeCloseTo(1, 14);
-      expect(quatNormAt('slerp', a, b, t)).toBeCloseTo(1, 14);
-    }
-    // with the flip lerp's chord is shorter-sided; without it, it passes near 0
-    expect(quatNormAt('lerp', a, neg(a), 0.5)).toBeCloseTo(1, 14);
-    expect(quatNormAt('lerp', a, neg(a), 0.5, false)).toBe(0);
-  });
-  it(`property (seed ${SEED}): lerp's norm is |(1 − t) a + t b| ≤ 1`, () => {
-    fc.assert(
-      fc.property(unitQuat, unitQuat, tArb, (a, b, t) => {
-        const n = quatNormAt('lerp', a, b, t);
-        expect(n).toBeLessThanOrEqual(1 + EPS64);
-        const d = Math.abs(Q.dot(a, b));
-        expect(Math.abs(n - Math.sqrt((1 - t) ** 2 + 2 * t * (1 - t) * d + t * t))).toBeLessThan(EPS64);
       }),
       FC_PARAMS,
     );

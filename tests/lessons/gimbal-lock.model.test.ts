@@ -14,6 +14,9 @@ import {
   axisLetterOfRing,
   endAngles,
   eulerOrientationAt,
+  interpolationSequenceOf,
+  KEY_ORDER,
+  keysInSequence,
   ringFrames,
   sequenceOf,
   setAngles,
@@ -150,5 +153,34 @@ describe('Euler interpolation against slerp', () => {
   it('slerpAxis of equal ends is a zero turn', () => {
     const a = [0.3, 0.2, -1];
     expect(slerpAxis(new Float64Array(3), a, a, 'ZYX')).toBeLessThan(1e-12);
+  });
+});
+
+describe('keysInSequence: the same two orientations in another interpolation order', () => {
+  const a0 = Float64Array.from([0, 0, 0]);
+  const a1 = Float64Array.from([120 * DEG, 60 * DEG, 150 * DEG]);
+  it('keeps both end orientations, changes the path between them, and copies the keys for the same order', () => {
+    const b0 = new Float64Array(3), b1 = new Float64Array(3);
+    for (const iseq of EULER_SEQUENCES) {
+      keysInSequence(b0, b1, a0, a1, 'xyz', iseq);
+      const q = (a: ArrayLike<number>, s: EulerSequence) => eulerToQuat(new Float64Array(4), a, s);
+      expect(angleBetween(q(b0, iseq), q(a0, 'xyz'))).toBeLessThan(1e-9);
+      expect(angleBetween(q(b1, iseq), q(a1, 'xyz'))).toBeLessThan(1e-9);
+      const mid = eulerOrientationAt(new Float64Array(4), b0, b1, iseq, 0.5);
+      const midKeys = eulerOrientationAt(new Float64Array(4), a0, a1, 'xyz', 0.5);
+      if (iseq === 'xyz') expect(angleBetween(mid, midKeys)).toBe(0);
+      // Moving-axes ZYX is fixed-axes xyz with the angles reversed: the same path.
+      else if (iseq === 'ZYX') expect(angleBetween(mid, midKeys)).toBeLessThan(1e-9);
+      else expect(angleBetween(mid, midKeys) / DEG, iseq).toBeGreaterThan(1);
+    }
+    // The same order copies the triples (170° → −170° keeps its long way).
+    const c0 = Float64Array.from([170 * DEG, 0, 0]), c1 = Float64Array.from([-170 * DEG, 0, 0]);
+    keysInSequence(b0, b1, c0, c1, 'xyz', 'xyz');
+    expect([...b0, ...b1]).toEqual([...c0, ...c1]);
+  });
+  it('the select: "keys" (or anything unknown) means the rotation order', () => {
+    expect(interpolationSequenceOf({ seq: 'ZXY', pathSeq: KEY_ORDER })).toBe('ZXY');
+    expect(interpolationSequenceOf({ seq: 'ZXY', pathSeq: 'yzx' })).toBe('yzx');
+    expect(interpolationSequenceOf({ seq: 'ZXY' })).toBe('ZXY');
   });
 });

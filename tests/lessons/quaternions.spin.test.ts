@@ -19,21 +19,25 @@ function lagAfter(seconds: number, stepsPerSecond: number, rateDeg = 180): numbe
 }
 
 describe('quaternions lesson: integrating a spin', () => {
-  it('the keyed answer of the lag question is the simulated lag after 10 s at 10 steps/s', () => {
-    const m = /::: question numeric ([\d.]+) ± ([\d.]+) °\nBefore you play the figure: with 10 steps a second/.exec(md);
+  it('the keyed answer of the lag question is the simulated lag after 10 s at 20 steps/s', () => {
+    const m = /::: question numeric ([\d.]+) ± ([\d.]+) °\nBefore you play the figure: with 20 steps a second/.exec(md);
     expect(m, 'the lag question in lesson.md').not.toBeNull();
     const [answer, tol] = [Number(m![1]), Number(m![2])];
-    expect(Math.abs(lagAfter(10, 10) - answer)).toBeLessThanOrEqual(tol / 2);
+    expect(Math.abs(lagAfter(10, 20) - answer)).toBeLessThanOrEqual(tol / 2);
   });
 
-  it('the explanation: 18° a step, 17.854° normalised, about 0.4° at 60 steps/s, about 36 times less', () => {
-    expect(md).toContain('2\\arctan(\\pi/20) \\approx 17.854°');
-    expect((2 * Math.atan(Math.PI / 20)) / DEG).toBeCloseTo(17.854, 3);
+  it('the explanation: 9° a step, 8.9816° normalised, 0.0184° lost a step, about 0.4° at 60 and 14.6° at 10 steps/s', () => {
+    expect(md).toContain('2\\arctan(\\pi/40) \\approx 8.9816°');
+    expect((2 * Math.atan(Math.PI / 40)) / DEG).toBeCloseTo(8.9816, 4);
+    expect(9 - (2 * Math.atan(Math.PI / 40)) / DEG).toBeCloseTo(0.0184, 4);
     const at60 = lagAfter(10, 60);
     expect(at60).toBeGreaterThan(0.35);
     expect(at60).toBeLessThan(0.45);
-    expect(lagAfter(10, 10) / at60).toBeGreaterThan(34);
-    expect(lagAfter(10, 10) / at60).toBeLessThan(37);
+    expect(lagAfter(10, 20) / at60).toBeGreaterThan(8.5);
+    expect(lagAfter(10, 20) / at60).toBeLessThan(9.5);
+    expect(lagAfter(10, 10)).toBeCloseTo(14.6, 1);
+    expect(lagAfter(10, 10) / lagAfter(10, 20)).toBeGreaterThan(3.8);
+    expect(lagAfter(10, 10) / lagAfter(10, 20)).toBeLessThan(4.1);
   });
 
   it('the figure model: the state at t is the state after round(t·steps) steps; the plot starts at 0', () => {

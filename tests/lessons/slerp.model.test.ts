@@ -7,9 +7,10 @@ import fc from 'fast-check';
 import { Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { DEG } from '../../src/core/angles';
+import * as Q from '../../src/core/quaternion';
 import { angleBetween, dot } from '../../src/core/quaternion';
-import { axisOf, deg, endpoints, startOrientation, START_OPTIONS } from '../../lessons/slerp/model';
-import { FC_PARAMS, SEED, expectClose } from '../helpers/tolerance';
+import { axisOf, deg, endpoints, quatNormAt, startOrientation, START_OPTIONS } from '../../lessons/slerp/model';
+import { EPS64, FC_PARAMS, SEED, expectClose } from '../helpers/tolerance';
 
 const starts = fc.constantFrom(...Object.keys(START_OPTIONS));
 const keys = (p: { angle: number; axisAz: number; axisEl: number; start: string }) => {
@@ -83,3 +84,43 @@ describe('deg', () => {
     expect(deg(1e-12, 2)).toBe('0.00°');
   });
 });
+
+// quatNormAt moved here from src/core/slerp.ts: only the plots and readouts need it.
+function shoemake(u1: number, u2: number, u3: number): Float64Array {
+  const r1 = Math.sqrt(1 - u1);
+  const r2 = Math.sqrt(u1);
+  return Q.fromValues(r1 * Math.sin(2 * Math.PI * u2), r1 * Math.cos(2 * Math.PI * u2), r2 * Math.sin(2 * Math.PI * u3), r2 * Math.cos(2 * Math.PI * u3));
+}
+const unit01 = fc.double({ min: 0, max: 1, noNaN: true });
+const unitQuat = fc.tuple(unit01, unit01, unit01).map(([a, b, c]) => shoemake(a, b, c));
+const tArb = fc.double({ min: 0, max: 1, noNaN: true });
+const neg = (q: ArrayLike<number>) => Q.scale(Q.create(), q, -1) as Float64Array;
+
+describe('quatNormAt', () => {
+  it('lerp shrinks to cos(ω/2) at ½; nlerp and slerp stay 1', () => {
+    const a = Q.fromValues(0, 0, 0, 1);
+    const b = Q.fromAxisAngle(Q.create(), [0, 0, 1], 2); // ω = 1
+    expect(quatNormAt('lerp', a, b, 0.5)).toBeCloseTo(Math.cos(0.5), 14);
+    expect(quatNormAt('lerp', a, b, 0)).toBe(1);
+    expect(quatNormAt('lerp', a, b, 1)).toBeCloseTo(1, 15);
+    for (const t of [0, 0.3, 0.5, 1]) {
+      expect(quatNormAt('nlerp', a, b, t)).toBeCloseTo(1, 14);
+      expect(quatNormAt('slerp', a, b, t)).toBeCloseTo(1, 14);
+    }
+    // with the flip lerp's chord is shorter-sided; without it, it passes near 0
+    expect(quatNormAt('lerp', a, neg(a), 0.5)).toBeCloseTo(1, 14);
+    expect(quatNormAt('lerp', a, neg(a), 0.5, false)).toBe(0);
+  });
+  it(`property (seed ${SEED}): lerp's norm is |(1 − t) a + t b| ≤ 1`, () => {
+    fc.assert(
+      fc.property(unitQuat, unitQuat, tArb, (a, b, t) => {
+        const n = quatNormAt('lerp', a, b, t);
+        expect(n).toBeLessThanOrEqual(1 + EPS64);
+        const d = Math.abs(Q.dot(a, b));
+        expect(Math.abs(n - Math.sqrt((1 - t) ** 2 + 2 * t * (1 - t) * d + t * t))).toBeLessThan(EPS64);
+      }),
+      FC_PARAMS,
+    );
+  });
+});
+

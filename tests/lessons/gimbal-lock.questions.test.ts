@@ -1,0 +1,114 @@
+/**
+ * The gimbal-lock lesson's questions against the core: each keyed answer is
+ * read from lesson.md and recomputed with src/core/euler.ts and the lesson's
+ * model, so a changed convention or a changed sentence fails the test.
+ */
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { DEG } from '../../src/core/angles';
+import { eulerToQuat, gimbalAxes, lockCompensation, type EulerSequence } from '../../src/core/euler';
+import { angleBetween, conjugate, multiply, rotatePoint, toAxisAngle } from '../../src/core/quaternion';
+import { angleSlotOfRing, appliedAngles, axisLetterOfRing, slerpAxis, slerpOrientationAt, totalTurn } from '../../lessons/gimbal-lock/model';
+
+const md = readFileSync(new URL('../../lessons/gimbal-lock/lesson.md', import.meta.url), 'utf8');
+
+function numeric(prompt: string): { answer: number; tol: number } {
+  const esc = prompt.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
+  const m = new RegExp(`::: question numeric (-?[\\d.]+) ± ([\\d.]+)[^\\n]*\\n${esc}`).exec(md);
+  expect(m, `the question "${prompt}" in lesson.md`).not.toBeNull();
+  return { answer: Number(m![1]), tol: Number(m![2]) };
+}
+
+function keyed(prompt: string): string[] {
+  const i = md.indexOf(`::: question choice\n${prompt}`);
+  expect(i, `the question "${prompt}" in lesson.md`).toBeGreaterThanOrEqual(0);
+  const block = md.slice(i, md.indexOf('\n:::', i + 20));
+  return [...block.matchAll(/^- \[x\] (.*?) ::/gm)].map((m) => m[1]);
+}
+
+const within = (value: number, q: { answer: number; tol: number }) => expect(Math.abs(value - q.answer)).toBeLessThanOrEqual(q.tol);
+const rad = (a: number[]) => Float64Array.from(a, (x) => x * DEG);
+const quat = (anglesDeg: number[], seq: EulerSequence) => eulerToQuat(new Float64Array(4), rad(anglesDeg), seq);
+
+describe('gimbal-lock lesson: the keyed answers', () => {
+  it('fixed-axes zyx: the outer ring turns about x, driven by the third angle', () => {
+    expect(keyed('Predict before you set the figure: with the fixed-axes order `zyx`')).toEqual(['About $x$, by the third angle']);
+    expect(axisLetterOfRing('zyx', 0)).toBe('x');
+    expect(angleSlotOfRing('zyx', 0)).toBe(2);
+    expect(axisLetterOfRing('zyx', 2)).toBe('z');
+    expect(angleSlotOfRing('zyx', 2)).toBe(0);
+  });
+
+  it('xyz at −90°: raising the first angle by 30° is undone by lowering the third by 30°', () => {
+    expect(keyed('The gimbal is locked with order `xyz` and the middle angle at $-90°$.')).toEqual(['−30°']);
+    const base = quat([20, -90, 40], 'xyz');
+    expect(angleBetween(base, quat([50, -90, 10], 'xyz'))).toBeLessThan(1e-12);
+    expect(angleBetween(base, quat([50, -90, 70], 'xyz')) / DEG).toBeGreaterThan(1);
+    expect(angleBetween(base, quat([50, -90, 40], 'xyz')) / DEG).toBeGreaterThan(1);
+    // The figure: compensation δ = 30° at −90° raises the first and lowers the third.
+    const applied = appliedAngles(new Float64Array(3), { seq: 'xyz', a1: 20, a2: -90, a3: 40, comp: 30 });
+    expect(Array.from(applied, (a) => Math.round(a / DEG))).toEqual([50, -90, 10]);
+    // And at +90° both go up (the rule the lesson derives first).
+    const up = lockCompensation(new Float64Array(3), rad([20, 90, 40]), 'xyz', 30 * DEG);
+    expect(Array.from(up, (a) => Math.round(a / DEG))).toEqual([50, 90, 70]);
+  });
+
+  it('xyz at (0°, 90°, 0°): the ring axes are z, y, −z, so no small change turns about world x', () => {
+    expect(keyed('The order is `xyz` and the angles are $(0°, 90°, 0°)$: locked.')).toEqual(['The world $x$ axis']);
+    const axes = gimbalAxes(new Float64Array(9), rad([0, 90, 0]), 'xyz');
+    const expected = [0, 0, 1, 0, 1, 0, 0, 0, -1];
+    for (let i = 0; i < 9; i++) expect(axes[i]).toBeCloseTo(expected[i], 12);
+    // The angular velocity of a small change of each angle, by differences: never an x part.
+    const q = quat([0, 90, 0], 'xyz');
+    for (let k = 0; k < 3; k++) {
+      const a = [0, 90, 0];
+      a[k] += 1e-4;
+      const r = multiply(new Float64Array(4), quat(a, 'xyz'), conjugate(new Float64Array(4), q));
+      const axis = new Float64Array(3);
+      const theta = toAxisAngle(axis, r);
+      expect(theta).toBeGreaterThan(1e-7);
+      expect(Math.abs(axis[0])).toBeLessThan(1e-6);
+    }
+  });
+
+  it('xyz (90°, 0°, 90°) is one turn of 120° about the diagonal', () => {
+    const q = numeric('Set the figure to `xyz` with angles $90°, 0°, 90°$');
+    const axis = new Float64Array(3);
+    const theta = toAxisAngle(axis, quat([90, 0, 90], 'xyz'));
+    within(theta / DEG, q);
+    for (const v of axis) expect(v).toBeCloseTo(1 / Math.sqrt(3), 12);
+  });
+
+  it('slerp moves the nose on a circle about its axis', () => {
+    expect(keyed('Slerp from one orientation to another. What path does the tip of the object\'s nose follow?')).toEqual([
+      'An arc of a circle around slerp\'s fixed rotation axis, at constant speed',
+    ]);
+    // The figure's default keys: the nose keeps its height along the axis and its distance from it, and equal steps of t
+    // sweep equal angles; it is not a great circle, since the nose is not at right angles to the axis.
+    const a0 = rad([0, 0, 0]), a1 = rad([120, 60, 150]);
+    const axis = new Float64Array(3);
+    expect(slerpAxis(axis, a0, a1, 'xyz')).toBeGreaterThan(0);
+    const nose = [1, 0, 0];
+    const q = new Float64Array(4), p = new Float64Array(3);
+    const heights: number[] = [], steps: number[] = [];
+    let prev: Float64Array | null = null;
+    for (let k = 0; k <= 10; k++) {
+      slerpOrientationAt(q, a0, a1, 'xyz', k / 10);
+      rotatePoint(p, q, nose);
+      heights.push(p[0] * axis[0] + p[1] * axis[1] + p[2] * axis[2]);
+      if (prev) steps.push(Math.hypot(p[0] - prev[0], p[1] - prev[1], p[2] - prev[2]));
+      prev = Float64Array.from(p);
+    }
+    for (const h of heights) expect(h).toBeCloseTo(heights[0], 12);
+    for (const d of steps) expect(d).toBeCloseTo(steps[0], 12);
+    expect(Math.abs(heights[0])).toBeGreaterThan(0.05);
+  });
+
+  it('first angle 100° → −100°: slerp turns 160°, the interpolated angles 200°', () => {
+    const q = numeric('Start with the first angle at $100°$ and end with it at $-100°$');
+    const a0 = rad([100, 0, 0]), a1 = rad([-100, 0, 0]);
+    within(totalTurn('slerp', a0, a1, 'xyz', 240) / DEG, q);
+    expect(totalTurn('euler', a0, a1, 'xyz', 240) / DEG).toBeCloseTo(200, 6);
+    expect(md).not.toContain('::: question numeric 340');
+  });
+});
