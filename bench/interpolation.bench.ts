@@ -1,7 +1,9 @@
 /**
  * Interpolation benchmarks against peers in the same run: Bézier evaluation
- * (ours vs three.js vs gl-matrix), arc-length inversion (ours vs three.js),
- * and the accuracy of equal-arc-length spacing at equal table sizes.
+ * (ours vs three.js vs gl-matrix), also with plain arrays and after call sites
+ * shared by many array kinds (where a single shared kernel went megamorphic),
+ * arc-length inversion (ours vs three.js), and the accuracy of
+ * equal-arc-length spacing at equal table sizes.
  *
  * Run: npx vitest run -c bench/vitest.config.ts bench/interpolation.bench.ts
  */
@@ -90,6 +92,42 @@ test('interpolation benchmarks', () => {
       best('gl-matrix vec3.bezier (Bernstein, cubic only)', (i) => consume(glBezier(out, a, b, c, d, tOf(i))[0])),
     ];
     printWithOverhead('Cubic Bézier point, stride 3 (ns/op)', results);
+  }
+
+  // (1b) The same cubic as another harness used it: plain-array inputs, and a
+  // call site shared by several curves (array kinds, strides, degrees), which
+  // makes the element loads in the shared kernels polymorphic.
+  {
+    const arr = Array.from(P);
+    const outArr = [0, 0, 0];
+    const out = new Float64Array(3);
+    const curve = new CubicBezierCurve3(v(0), v(1), v(2), v(3));
+    const target = new Vector3();
+    const results = [
+      best('ours bezier, number[] points and out (monomorphic)', (i) => consume(bezier(outArr, arr, 3, tOf(i))[0])),
+    ];
+    // Pollute: the lesson's figures call the same functions with 2D points,
+    // integer-valued arrays (SMI elements), subarrays, Float32Array and other degrees.
+    const shapes: [number[] | Float64Array | Float32Array, number][] = [
+      [[0, 0, 1, 1, 2, 0], 2],
+      [[0, 0.5, 1.5, 2.5, 3, 4, 5, 6], 2],
+      [Float64Array.from([0, 1, 2, 3, 4, 5, 6, 7]), 2],
+      [new Float64Array(24).subarray(2, 14), 3],
+      [Float32Array.from(P), 3],
+      [[0, 1, 2], 1],
+      [Float64Array.from({ length: 18 }, (_, j) => j), 3],
+    ];
+    for (let r = 0; r < 20000; r++) {
+      const [pts, stride] = shapes[r % shapes.length];
+      consume(bezier(r & 1 ? out : outArr, pts, stride, tOf(r))[0]);
+      consume(interpolation.bezierDerivative(out, pts, stride, tOf(r))[0]);
+    }
+    results.push(
+      best('ours bezier, Float64Array, after shared call sites', (i) => consume(bezier(out, P, 3, tOf(i))[0])),
+      best('ours bezier, number[], after shared call sites', (i) => consume(bezier(outArr, arr, 3, tOf(i))[0])),
+      best('three.js CubicBezierCurve3.getPoint', (i) => consume(curve.getPoint(tOf(i), target).x)),
+    );
+    printWithOverhead('Cubic Bézier point, plain arrays and shared call sites (ns/op)', results);
   }
 
   // (2) A degree-5 curve: three.js and gl-matrix have no general degree, so

@@ -1,8 +1,9 @@
 /**
  * What is special about the interpolation lesson: speed is flat only with
- * arc length on, coincident key times are a jump, the degree shows only its
- * attractors, the arm shrinks only when its endpoint is interpolated, and
- * keyframes can be dragged on the canvas.
+ * arc length on, kinked handles make the piecewise joins C⁰, coincident key
+ * times are a jump, the degree shows only its attractors, the arm shrinks only
+ * when its endpoint is interpolated, and keyframes can be dragged on the
+ * canvas (in both figures that show them).
  */
 import { expect, openLesson, params, reveal, test } from './helpers';
 
@@ -23,6 +24,16 @@ test('speed is flat only when moving by arc length', async ({ page }) => {
   await page.evaluate(() => window.__lesson!.setParam('constantSpeed', true));
   const [lo2, hi2] = await speedRange(page);
   expect((hi2 - lo2) / hi2).toBeLessThan(0.05);
+  // The piecewise figure, on the same page load: turned handles break the C¹ joins.
+  const joins = page.locator('#figure-piecewise .readout dd').nth(1);
+  await expect(joins).toHaveText('C¹');
+  await page.evaluate(() => window.__lesson!.setParam('kink', 30));
+  await expect(joins).toHaveText('C⁰');
+  await expect(page.locator('[data-plot="piecewise-velocity"] .plot-summary')).toContainText('jumps at every inner key');
+  await page.evaluate(() => window.__lesson!.setParam('ease', 'easeInOut'));
+  await expect(page.locator('[data-plot="piecewise-velocity"] .plot-summary')).toContainText('falls to zero');
+  // The chord plot reports the shortfall of the table in use.
+  await expect(page.locator('[data-plot="arc-chords"] .plot-summary')).toContainText('with 200 chords it is 0.00 % short');
 });
 
 test('coincident key times are a jump, not an error', async ({ page, guard }) => {
@@ -77,4 +88,27 @@ test('a keyframe dragged on the canvas moves, and the URL keeps it', async ({ pa
   expect(after[1][1]).toBeGreaterThan(before[1][1] + 0.05);
   expect(after[1][2]).toBeLessThan(before[1][2] - 0.05);
   await expect.poll(() => page.evaluate(() => location.search)).toContain('keys=');
+
+  // The piecewise figure edits the same list: drag key 3 there.
+  await reveal(page, 'piecewise');
+  const pwCanvas = page.locator('#figure-piecewise .figure-stage canvas');
+  const pwBox = (await pwCanvas.boundingBox())!;
+  const pwSpot = await page.evaluate(() => {
+    const c = document.querySelector('#figure-piecewise .figure-stage canvas')!.getBoundingClientRect();
+    // The path view: the left 64 % when the canvas is wide (scene-piecewise.ts layout), else the top 64 %.
+    const wide = c.width >= 1.3 * c.height;
+    const w = wide ? Math.round(c.width * 0.64) - 2 : c.width;
+    const h = wide ? c.height : Math.round(c.height * 0.64) - 2;
+    const upp = Math.max(2.2 / w, 2.2 / h);
+    const k = window.__lesson!.params.keys as number[][];
+    return { x: w / 2 + k[2][1] / upp, y: h / 2 - k[2][2] / upp };
+  });
+  const mid = (await params(page)).keys as number[][];
+  await page.mouse.move(pwBox.x + pwSpot.x, pwBox.y + pwSpot.y);
+  await page.mouse.down();
+  await page.mouse.move(pwBox.x + pwSpot.x - 30, pwBox.y + pwSpot.y + 30, { steps: 4 });
+  await page.mouse.up();
+  const moved = (await params(page)).keys as number[][];
+  expect(moved[2][1]).toBeLessThan(mid[2][1] - 0.05);
+  expect(moved[2][0]).toBe(mid[2][0]);
 });

@@ -1,25 +1,31 @@
 /**
  * Interpolation: the schema (every control, its range and default) and the
- * wiring of the four figures. The math is in src/core/interpolation.ts.
+ * wiring of the figures. The math is in src/core/interpolation.ts and curves.ts.
  */
-import {
-  armAngleLerp,
-  armEndpointLerp,
-  armLength,
-  bezier,
-  sampleLinear,
-} from '../../src/core/interpolation';
+import { arcLengthTable, bezier, curveLength, sampleLinear, tAtArcLength } from '../../src/core/interpolation';
 import { DEG } from '../../src/core/angles';
 import { css, palette } from '../../src/render/theme';
 import { formatNumber as fmt, formatTuple } from '../../src/ui/format';
 import { defineLesson } from '../../src/ui/lesson';
 import { angleParam, timeParam } from '../../src/ui/param-builders';
 import type { ParamValues } from '../../src/ui/params';
-import { activeControlRows, ArcLength, controlPoints, keyArrays, MAX_DEGREE } from './model';
+import {
+  activeControlRows,
+  ArcLength,
+  armAngleLerp,
+  armEndpointLerp,
+  armLength,
+  controlPoints,
+  keyArrays,
+  MAX_DEGREE,
+  Piecewise,
+  trueLength,
+} from './model';
 import { createArmScene } from './scene-arm';
 import { createArcLengthScene } from './scene-arclength';
 import { createBezierScene } from './scene-bezier';
 import { createKeyframeScene } from './scene-keyframes';
+import { createPiecewiseScene } from './scene-piecewise';
 
 const params = {
   t: timeParam('Time t', 0.35),
@@ -71,6 +77,19 @@ const params = {
     options: { endpoint: 'endpoint position', angle: 'rotation angle' },
     default: 'endpoint',
   },
+  tangents: {
+    type: 'select',
+    label: 'Key tangents',
+    options: { catmullRom: 'Catmull–Rom', zero: 'zero (stop at each key)' },
+    default: 'catmullRom',
+  },
+  kink: angleParam('Turn the outgoing handles by', 0, { min: -90, max: 90 }),
+  ease: {
+    type: 'select',
+    label: 'Timing curve in each segment',
+    options: { linear: 'linear', easeInOut: 'ease in and out', easeIn: 'ease in', easeOut: 'ease out' },
+    default: 'linear',
+  },
   armFrom: angleParam('Start angle', 20),
   armTo: angleParam('End angle', 160),
 } as const;
@@ -79,6 +98,8 @@ export type Params = ParamValues<typeof params>;
 type P = Params;
 
 const PLOT_SAMPLES = 201;
+/** Chord counts of the length-convergence plot. */
+const CHORD_COUNTS = Float64Array.from({ length: 40 }, (_, i) => i + 1);
 const uAxis = Float64Array.from({ length: PLOT_SAMPLES }, (_, i) => i / (PLOT_SAMPLES - 1));
 
 function keyframePlots(p: P) {
@@ -107,6 +128,39 @@ function speedOf(px: Float64Array, py: Float64Array): Float64Array {
     v[i] = Math.hypot(px[b] - px[a], py[b] - py[a]) / ((b - a) * h);
   }
   return v;
+}
+
+/** What the inner joins are: a kink breaks C¹, unless zero tangents stop the motion at every key. */
+function joinsOf(p: P): string {
+  if (p.tangents === 'zero') return 'C¹ (stops)';
+  return p.kink === 0 ? 'C¹' : 'C⁰';
+}
+
+/** The piecewise figure's path sampled at the plot's times. */
+function piecewisePath(p: P) {
+  const pw = new Piecewise(6).update(p);
+  const x = new Float64Array(PLOT_SAMPLES);
+  const y = new Float64Array(PLOT_SAMPLES);
+  const out = new Float64Array(2);
+  uAxis.forEach((u, i) => {
+    pw.at(out, u);
+    x[i] = out[0];
+    y[i] = out[1];
+  });
+  return { x, y };
+}
+
+/** One velocity component by central differences (one-sided at the ends). */
+function rateOf(v: Float64Array): Float64Array {
+  const n = v.length;
+  const h = 1 / (n - 1);
+  const r = new Float64Array(n);
+  for (let i = 0; i < n; i++) {
+    const a = Math.max(0, i - 1);
+    const b = Math.min(n - 1, i + 1);
+    r[i] = (v[b] - v[a]) / ((b - a) * h);
+  }
+  return r;
 }
 
 function curvePath(p: P, constantSpeed: boolean) {
@@ -177,6 +231,47 @@ export default defineLesson({
         ];
       },
     },
+    piecewise: {
+      title: 'A piecewise curve through the keyframes, and its timing',
+      description:
+        'The keyframes joined by cubic Bézier segments. At each key, purple handles show the tangent: collinear handles give a smooth (C¹) join, turned handles a corner (C⁰). A dot moves along the curve as time runs; beside it, the timing curve maps the fraction of the current segment’s time to the fraction of its progress.',
+      // The keys are edited in the keyframes figure (one editor per list on the page).
+      controls: ['t', 'kink', 'tangents', 'ease'],
+      scene: createPiecewiseScene,
+      plots: [
+        {
+          id: 'piecewise-velocity',
+          title: 'Velocity against time',
+          x: { label: 'time t' },
+          y: { label: 'velocity' },
+          series: [
+            { label: 'x′(t)', color: css(palette.blue) },
+            { label: 'y′(t)', color: css(palette.vermillion) },
+          ],
+          data: (p) => {
+            const { x, y } = piecewisePath(p);
+            return { x: uAxis, y: [rateOf(x), rateOf(y)] };
+          },
+          cursor: (p) => p.t,
+          summary: (p) =>
+            p.ease === 'easeInOut' || p.tangents === 'zero'
+              ? 'The velocity falls to zero at every key, where the motion stops, so it is continuous even across a corner of the path.'
+              : p.ease !== 'linear'
+                ? 'This timing curve stops the motion at one end of each segment only, so the velocity jumps at the inner keys.'
+                : p.kink !== 0
+                ? 'With turned handles the velocity jumps at every inner key: the joins are C⁰ only.'
+                : 'The velocity is continuous across every key: the joins are C¹.',
+        },
+      ],
+      readouts: (p) => {
+        const pw = new Piecewise(6).update(p);
+        const out = pw.at(new Float64Array(2), p.t);
+        return [
+          { label: 'position at t', value: formatTuple(out) },
+          { label: 'path joins', value: joinsOf(p), emphasis: joinsOf(p) === 'C⁰' },
+        ];
+      },
+    },
     bezier: {
       title: 'Bézier interpolation by de Casteljau’s construction',
       description:
@@ -220,13 +315,68 @@ export default defineLesson({
               : `Following t, the speed swings between ${fmt(lo)} and ${fmt(hi)}.`;
           },
         },
+        {
+          id: 'arc-s-of-t',
+          title: 'Arc length s(t) and its inverse t(s)',
+          x: { label: 't, or s / L' },
+          y: { label: 's / L, or t' },
+          series: [
+            { label: 's(t) / L', color: css(palette.blue) },
+            { label: 't(s)', color: css(palette.vermillion), dash: true },
+          ],
+          data: (p) => {
+            const pts = controlPoints(p, new Float64Array(2 * (MAX_DEGREE + 1)));
+            const table = arcLengthTable(pts, 2, p.samples);
+            const total = curveLength(table);
+            const m = table.t.length - 1;
+            const s = new Float64Array(PLOT_SAMPLES), t = new Float64Array(PLOT_SAMPLES);
+            uAxis.forEach((u, i) => {
+              // s(t) read from the table (linear between its nodes), and its inverse.
+              const k = Math.min(m - 1, Math.floor(u * m));
+              const f = u * m - k;
+              s[i] = total > 0 ? (table.s[k] + f * (table.s[k + 1] - table.s[k])) / total : u;
+              t[i] = tAtArcLength(table, u * total);
+            });
+            return { x: uAxis, y: [s, t] };
+          },
+          summary: (p) => {
+            const pts = controlPoints(p, new Float64Array(2 * (MAX_DEGREE + 1)));
+            const table = arcLengthTable(pts, 2, p.samples);
+            return `The two curves are mirror images across the diagonal; half the length is reached at t = ${fmt(tAtArcLength(table, curveLength(table) / 2), 3)}.`;
+          },
+        },
+        {
+          id: 'arc-chords',
+          title: 'Chord estimate of the length against the number of chords',
+          x: { label: 'chords' },
+          y: { label: 'length' },
+          series: [
+            { label: 'sum of chords', color: css(palette.blue) },
+            { label: 'true length', color: css(palette.green), dash: true },
+          ],
+          data: (p) => {
+            const pts = controlPoints(p, new Float64Array(2 * (MAX_DEGREE + 1)));
+            const n = CHORD_COUNTS.length;
+            const est = new Float64Array(n), truth = new Float64Array(n).fill(trueLength(pts, 2));
+            CHORD_COUNTS.forEach((m, i) => {
+              est[i] = curveLength(arcLengthTable(pts, 2, m));
+            });
+            return { x: CHORD_COUNTS, y: [est, truth] };
+          },
+          summary: (p, d) => {
+            const L = d.y[1][0];
+            const at = curveLength(arcLengthTable(controlPoints(p, new Float64Array(2 * (MAX_DEGREE + 1))), 2, p.samples));
+            return `The chord sum grows towards the true length ${fmt(L, 3)}; with ${Math.round(p.samples)} chords it is ${fmt((100 * (L - at)) / L, 2)} % short.`;
+          },
+        },
       ],
       readouts: (p) => {
         const pts = controlPoints(p, new Float64Array(2 * (MAX_DEGREE + 1)));
         const arc = new ArcLength();
         const table = arc.update(pts, p.samples);
         return [
-          { label: 'curve length (table)', value: fmt(table.s[table.s.length - 1]) },
+          { label: 'curve length (table)', value: fmt(table.s[table.s.length - 1], 4) },
+          { label: 'true length', value: fmt(trueLength(pts, 2), 4) },
           { label: 'parameter at this time', value: fmt(arc.parameterAt(p.t, p.constantSpeed), 3) },
         ];
       },

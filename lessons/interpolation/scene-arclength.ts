@@ -1,7 +1,8 @@
 /**
  * The slides' reparameterization example, side by side: samples of F(t) at
  * equal steps of t (left) and of F(s) at equal steps of arc length (right).
- * Small ticks mark the arc-length table's samples on the right.
+ * On the right the arc-length table's chords are drawn as a polyline, with
+ * small ticks at its samples.
  */
 import { bezier, curveLength, tAtArcLength } from '../../src/core/interpolation';
 import { figureScene, split, whole } from '../../src/render/figure';
@@ -24,9 +25,10 @@ function panel() {
     curve: new Stroke(CURVE_SAMPLES, palette.muted, 2.5, 0),
     trail: new Discs(MAX_TRAIL, palette.orange, 4.5, 0.1),
     ticks: new Discs(MAX_TABLE, palette.ink, 2, 0.05),
+    chords: new Stroke(MAX_TABLE, palette.ink, 1.2, 0.04),
     object: new Discs(1, palette.blue, 9, 0.3),
   };
-  view.scene.add(p.curve.mesh, p.trail.mesh, p.ticks.mesh, p.object.mesh);
+  view.scene.add(p.curve.mesh, p.chords.mesh, p.trail.mesh, p.ticks.mesh, p.object.mesh);
   return p;
 }
 
@@ -39,6 +41,7 @@ export function createArcLengthScene(ctx: SceneContext<P>) {
     const pts = new Float64Array(2 * (MAX_DEGREE + 1));
     const curveXY = new Float64Array(2 * CURVE_SAMPLES);
     const b = new Float64Array(2);
+    const chordXY = new Float64Array(2 * MAX_TABLE);
 
     return {
       views,
@@ -74,14 +77,18 @@ export function createArcLengthScene(ctx: SceneContext<P>) {
         for (let k = 0; k < nTable; k++) {
           bezier(b, used, 2, table.t[k]);
           right.ticks.place(k, b[0], b[1], right.view.unitsPerPixel);
+          chordXY[2 * k] = b[0];
+          chordXY[2 * k + 1] = b[1];
         }
         right.ticks.count = nTable;
+        right.chords.set(chordXY, nTable, right.view.unitsPerPixel);
+        left.chords.set(chordXY, 0, left.view.unitsPerPixel);
         left.ticks.count = 0;
 
         const l = left.view, r = right.view;
         labels.add(`F(t): ${m} equal steps of t`, l.x + 8, l.y + 8, 'title');
         labels.add(`F(s): ${m} equal steps of arc length`, r.x + 8, r.y + 8, 'title');
-        labels.add(`table: ${Math.round(p.samples)} chords (black ticks)`, r.x + 8, r.y + 26, 'muted');
+        labels.add(`table: ${Math.round(p.samples)} chords (black polyline)`, r.x + 8, r.y + 26, 'muted');
         labels.add(p.constantSpeed ? 'dot: constant speed (by s)' : 'dot: follows t', l.x + 8, l.y + 26, 'muted');
       },
     };

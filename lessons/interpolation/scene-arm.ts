@@ -4,7 +4,7 @@
  * other method is drawn faintly for comparison.
  */
 import { DEG } from '../../src/core/angles';
-import { armAngleLerp, armEndpointLerp } from '../../src/core/interpolation';
+import { armAngleLerp, armEndpointLerp } from './model';
 import { figureScene, fillCanvas } from '../../src/render/figure';
 import { circlePoints, Discs, Stroke, View2D } from '../../src/render/gizmos2d';
 import type { SceneContext } from '../../src/render/stage';

@@ -9,9 +9,10 @@
  *   evaluated by repeated linear interpolation (de Casteljau)
  *   ({@link bezier}, {@link bernstein}, {@link deCasteljauLevels}, {@link bezierDerivative});
  * - arc length: s(t) = ∫₀ᵗ |B'(u)| du, tabulated by chord lengths and inverted
- *   to move at constant speed ({@link arcLengthTable}, {@link tAtArcLength});
- * - choosing the animation variable: an arm whose endpoint is interpolated
- *   against one whose angle is interpolated ({@link armEndpointLerp}, {@link armAngleLerp}).
+ *   to move at constant speed ({@link arcLengthTable}, {@link tAtArcLength}).
+ *
+ * The arm of "choosing the animation variable" is figure-only math and lives in
+ * lessons/interpolation/model.ts; piecewise curves are in curves.ts.
  *
  * Conventions (gl-matrix style): points and values are flat arrays with
  * `stride` numbers per key or control point (stride 2 for 2D points, 3 for 3D,
@@ -262,6 +263,18 @@ export function bernstein(n: number, i: number, t: number): number {
  * @throws RangeError when points holds no whole point or stride is not a positive integer
  */
 export function bezier<T extends OutArray>(out: T, points: ArrayLike<number>, stride: number, t: number): T {
+  // Cubics get kernels of their own per array kind (Float64Array, plain
+  // arrays): one kernel shared by every kind, stride and degree sees so many
+  // array shapes that its element loads turn megamorphic, about 10× slower
+  // (bench/interpolation.bench.ts, "shared call sites"). Same lerps in the same
+  // order, so every path gives the same bits. The checks are pointCount's.
+  if (stride >= 1 && stride % 1 === 0) {
+    if (points instanceof Float64Array && out instanceof Float64Array) {
+      if (Math.floor(points.length / stride) === 4) return deCasteljau3F64(out, points, stride, t) as T;
+    } else if (Array.isArray(points) && Array.isArray(out)) {
+      if (Math.floor(points.length / stride) === 4) return deCasteljau3Array(out, points, stride, t) as T;
+    }
+  }
   return deCasteljau(out, points, pointCount(points, stride), stride, t);
 }
 
@@ -317,6 +330,42 @@ function deCasteljau2<T extends OutArray>(out: T, points: ArrayLike<number>, str
 
 /** Degree 3: levels of 3, 2 and 1 lerps. */
 function deCasteljau3<T extends OutArray>(out: T, points: ArrayLike<number>, stride: number, t: number): T {
+  const u = 1 - t;
+  for (let k = 0; k < stride; k++) {
+    const v0 = points[k];
+    const v1 = points[stride + k];
+    const v2 = points[2 * stride + k];
+    const v3 = points[3 * stride + k];
+    const a = u * v0 + t * v1; // level 1
+    const b = u * v1 + t * v2;
+    const c = u * v2 + t * v3;
+    const ab = u * a + t * b; // level 2
+    const bc = u * b + t * c;
+    out[k] = u * ab + t * bc; // level 3
+  }
+  return out;
+}
+
+/** {@link deCasteljau3} for Float64Array only, so its loads stay monomorphic (see {@link bezier}). */
+function deCasteljau3F64(out: Float64Array, points: Float64Array, stride: number, t: number): Float64Array {
+  const u = 1 - t;
+  for (let k = 0; k < stride; k++) {
+    const v0 = points[k];
+    const v1 = points[stride + k];
+    const v2 = points[2 * stride + k];
+    const v3 = points[3 * stride + k];
+    const a = u * v0 + t * v1; // level 1
+    const b = u * v1 + t * v2;
+    const c = u * v2 + t * v3;
+    const ab = u * a + t * b; // level 2
+    const bc = u * b + t * c;
+    out[k] = u * ab + t * bc; // level 3
+  }
+  return out;
+}
+
+/** {@link deCasteljau3} for plain arrays only, so its loads stay monomorphic (see {@link bezier}). */
+function deCasteljau3Array(out: number[], points: readonly number[], stride: number, t: number): number[] {
   const u = 1 - t;
   for (let k = 0; k < stride; k++) {
     const v0 = points[k];
@@ -639,71 +688,4 @@ export function tAtArcLength(table: ArcLengthTable, s: number): number {
   // (not observed for f < 1) so monotonicity does not rest on a rounding argument.
   const t = t0 + f * (t1 - t0);
   return t < t1 ? t : t1;
-}
-
-// ---------------------------------------------------------------------------
-// Choosing the animation variable: an arm rotating about the origin
-
-/**
- * Interpolates the ENDPOINT of an arm linearly: the arm of `length` points from
- * the origin at angle0 when s = 0 and at angle1 when s = 1; in between its tip
- * moves on the straight chord between the two end positions, so the arm gets
- * shorter (between 0 and π, at s = 0.5 the tip is at the origin: length 0).
- * Compare {@link armAngleLerp}.
- *
- * @param out receives the 2D tip position (x, y), in the units of length
- * @param angle0 start angle in radians, counter-clockwise from +x
- * @param angle1 end angle in radians
- * @param length arm length, ≥ 0
- * @param s interpolation parameter in [0, 1]
- * @returns out
- */
-export function armEndpointLerp<T extends OutArray>(
-  out: T,
-  angle0: number,
-  angle1: number,
-  length: number,
-  s: number,
-): T {
-  const x0 = length * Math.cos(angle0);
-  const y0 = length * Math.sin(angle0);
-  const x1 = length * Math.cos(angle1);
-  const y1 = length * Math.sin(angle1);
-  out[0] = lerp(x0, x1, s);
-  out[1] = lerp(y0, y1, s);
-  return out;
-}
-
-/**
- * Interpolates the ANGLE of an arm linearly, θ = angle0 (1 − s) + angle1 s,
- * and places the tip at length · (cos θ, sin θ): the arm keeps its length and
- * the tip moves on a circle. Compare {@link armEndpointLerp}.
- *
- * @param out receives the 2D tip position (x, y), in the units of length
- * @param angle0 start angle in radians, counter-clockwise from +x
- * @param angle1 end angle in radians (not wrapped: 0 → 3π/2 turns the long way)
- * @param length arm length, ≥ 0
- * @param s interpolation parameter in [0, 1]
- * @returns out
- */
-export function armAngleLerp<T extends OutArray>(
-  out: T,
-  angle0: number,
-  angle1: number,
-  length: number,
-  s: number,
-): T {
-  const theta = lerp(angle0, angle1, s);
-  out[0] = length * Math.cos(theta);
-  out[1] = length * Math.sin(theta);
-  return out;
-}
-
-/**
- * Length of the arm to a 2D tip: |p| = √(x² + y²).
- *
- * @param p a 2D point (x, y)
- */
-export function armLength(p: ArrayLike<number>): number {
-  return Math.hypot(p[0], p[1]);
 }

@@ -11,9 +11,6 @@ import {
 import {
   arcLengthTable,
   arcLengthTableInto,
-  armAngleLerp,
-  armEndpointLerp,
-  armLength,
   bernstein,
   bezier,
   bezierDerivative,
@@ -621,34 +618,6 @@ describe('arc length', () => {
   });
 });
 
-describe('arm: choosing the animation variable', () => {
-  test('interpolating the endpoint shortens the arm (to 0 halfway from 0 to π)', () => {
-    const p = armEndpointLerp([0, 0], 0, Math.PI, 2, 0.5);
-    expect(armLength(p)).toBeLessThan(EPS64);
-    expect(armLength(armEndpointLerp([0, 0], 0, Math.PI / 2, 2, 0.5))).toBeCloseTo(Math.SQRT2, 14);
-  });
-
-  test('interpolating the angle keeps the length and passes through the top', () => {
-    const p = armAngleLerp([0, 0], 0, Math.PI, 2, 0.5);
-    expectClose(p, [0, 2]);
-  });
-
-  test(`both agree at s = 0 and s = 1; the angle version keeps |p| = length (seed ${SEED})`, () => {
-    const angle = fc.double({ min: -7, max: 7, noNaN: true });
-    fc.assert(
-      fc.property(angle, angle, fc.double({ min: 0, max: 5, noNaN: true }), unitT, (a0, a1, len, s) => {
-        for (const end of [0, 1]) {
-          expectClose(armEndpointLerp([0, 0], a0, a1, len, end), armAngleLerp([0, 0], a0, a1, len, end), EPS64);
-        }
-        expect(Math.abs(armLength(armAngleLerp([0, 0], a0, a1, len, s)) - len)).toBeLessThanOrEqual(EPS64);
-        // The chord never lies outside the circle.
-        expect(armLength(armEndpointLerp([0, 0], a0, a1, len, s))).toBeLessThanOrEqual(len + EPS64);
-      }),
-      FC_PARAMS,
-    );
-  });
-});
-
 describe('aliasing, fresh out, inputs unchanged', () => {
   const rnd = mulberry32(SEED + 1);
   const cubic3 = Float64Array.from({ length: 12 }, () => 20 * rnd() - 10);
@@ -752,12 +721,36 @@ describe('aliasing, fresh out, inputs unchanged', () => {
     expect(Math.abs(curveLength(table) - sum)).toBeLessThanOrEqual(EPS64);
     expect(maxAbsDiff([speedAt(pts, 5, 0.5)], [Math.hypot(...bezierDerivative(new Float64Array(5), pts, 5, 0.5))])).toBe(0);
   });
+});
 
-  test('arm functions write out and return it; a reused out gives the same result', () => {
-    const out = new Float64Array(2).fill(NaN);
-    expect(armEndpointLerp(out, 0.2, 1.4, 3, 0.3)).toBe(out);
-    expectClose(out, armEndpointLerp([0, 0], 0.2, 1.4, 3, 0.3), 0);
-    expect(armAngleLerp(out, 0.2, 1.4, 3, 0.3)).toBe(out);
-    expectClose(out, armAngleLerp([0, 0], 0.2, 1.4, 3, 0.3), 0);
+describe('bezier: the per-array-kind cubic kernels', () => {
+  test(`Float64Array, plain arrays, Float32-free mixes and the generic levels agree bit for bit (seed ${SEED})`, () => {
+    fc.assert(
+      fc.property(fc.array(coord, { minLength: 12, maxLength: 12 }), unitT, fc.constantFrom(1, 2, 3), (raw, t, stride) => {
+        const pts = raw.slice(0, 4 * stride);
+        const f64 = bezier(new Float64Array(stride), Float64Array.from(pts), stride, t);
+        const arr = bezier(new Array<number>(stride).fill(0), pts, stride, t);
+        // Mixed kinds (Float64Array points, plain out) take the generic kernel.
+        const mixed = bezier(new Array<number>(stride).fill(0), Float64Array.from(pts), stride, t);
+        const levels = deCasteljauLevelsInto(new Float64Array(deCasteljauLevelsLength(3, stride)), pts, stride, t);
+        const last = levels.subarray(deCasteljauLevelOffset(3, 3, stride), deCasteljauLevelOffset(3, 3, stride) + stride);
+        for (let k = 0; k < stride; k++) {
+          expect(f64[k]).toBe(arr[k]);
+          expect(mixed[k]).toBe(arr[k]);
+          expect(last[k]).toBe(arr[k]);
+        }
+      }),
+      FC_PARAMS,
+    );
+  });
+
+  test('the fast paths keep the checks: a bad stride still throws, out may alias points', () => {
+    expect(() => bezier(new Float64Array(3), new Float64Array(12), 0, 0.5)).toThrow(RangeError);
+    expect(() => bezier([0], [1, 2, 3, 4], 1.5, 0.5)).toThrow(RangeError);
+    const p = Float64Array.of(0, 0, 1, 2, 3, 2, 4, 0);
+    const expected = bezier(new Float64Array(2), p, 2, 0.3);
+    expectClose(bezier(p, p, 2, 0.3).subarray(0, 2), expected, 0);
+    const q = [0, 0, 1, 2, 3, 2, 4, 0];
+    expectClose(bezier(q, q, 2, 0.3).slice(0, 2), expected, 0);
   });
 });

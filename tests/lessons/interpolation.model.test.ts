@@ -6,13 +6,27 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import lesson from '../../lessons/interpolation/lesson';
-import { bezier } from '../../src/core/interpolation';
-import { activeControlRows, ArcLength, controlPoints, keyArrays, MAX_DEGREE, sampleCurve } from '../../lessons/interpolation/model';
+import { arcLengthTable, bezier, curveLength } from '../../src/core/interpolation';
+import {
+  activeControlRows,
+  ArcLength,
+  armAngleLerp,
+  armEndpointLerp,
+  armLength,
+  controlPoints,
+  easeOf,
+  keyArrays,
+  MAX_DEGREE,
+  Piecewise,
+  sampleCurve,
+  trueLength,
+} from '../../lessons/interpolation/model';
 import { EPS64, FC_PARAMS, SEED, expectClose } from '../helpers/tolerance';
 
 /** The lesson's default control points (start, five attractors, end). */
 const CTRL = lesson.params.ctrl.default.map((r) => [...r]);
 const coord = fc.double({ min: -1, max: 1, noNaN: true });
+const unitT = fc.double({ min: 0, max: 1, noNaN: true });
 const ctrlList = fc.array(fc.tuple(coord, coord), { minLength: MAX_DEGREE + 1, maxLength: MAX_DEGREE + 1 });
 
 describe('keyArrays', () => {
@@ -136,5 +150,120 @@ describe('ArcLength', () => {
       }),
       { ...FC_PARAMS, numRuns: 100 },
     );
+  });
+});
+
+describe('arm: choosing the animation variable', () => {
+  it('interpolating the endpoint shortens the arm (to 0 halfway from 0 to π)', () => {
+    const p = armEndpointLerp([0, 0], 0, Math.PI, 2, 0.5);
+    expect(armLength(p)).toBeLessThan(EPS64);
+    expect(armLength(armEndpointLerp([0, 0], 0, Math.PI / 2, 2, 0.5))).toBeCloseTo(Math.SQRT2, 14);
+  });
+
+  it('interpolating the angle keeps the length and passes through the top', () => {
+    const p = armAngleLerp([0, 0], 0, Math.PI, 2, 0.5);
+    expectClose(p, [0, 2]);
+  });
+
+  it(`both agree at s = 0 and s = 1; the angle version keeps |p| = length (seed ${SEED})`, () => {
+    const angle = fc.double({ min: -7, max: 7, noNaN: true });
+    fc.assert(
+      fc.property(angle, angle, fc.double({ min: 0, max: 5, noNaN: true }), unitT, (a0, a1, len, s) => {
+        for (const end of [0, 1]) {
+          expectClose(armEndpointLerp([0, 0], a0, a1, len, end), armAngleLerp([0, 0], a0, a1, len, end), EPS64);
+        }
+        expect(Math.abs(armLength(armAngleLerp([0, 0], a0, a1, len, s)) - len)).toBeLessThanOrEqual(EPS64);
+        // The chord never lies outside the circle.
+        expect(armLength(armEndpointLerp([0, 0], a0, a1, len, s))).toBeLessThanOrEqual(len + EPS64);
+      }),
+      FC_PARAMS,
+    );
+  });
+  it('arm functions write out and return it; a reused out gives the same result', () => {
+    const out = new Float64Array(2).fill(NaN);
+    expect(armEndpointLerp(out, 0.2, 1.4, 3, 0.3)).toBe(out);
+    expectClose(out, armEndpointLerp([0, 0], 0.2, 1.4, 3, 0.3), 0);
+    expect(armAngleLerp(out, 0.2, 1.4, 3, 0.3)).toBe(out);
+    expectClose(out, armAngleLerp([0, 0], 0.2, 1.4, 3, 0.3), 0);
+  });
+});
+
+describe('Piecewise (the piecewise-curve figure)', () => {
+  const base = { keys: lesson.params.keys.default.map((r) => [...r]), tangents: 'catmullRom', kink: 0, ease: 'linear' };
+
+  it('passes through every key at its time, whatever the tangents, kink and timing curve', () => {
+    for (const tangents of ['catmullRom', 'zero']) {
+      for (const kink of [0, 40]) {
+        for (const ease of ['linear', 'easeInOut', 'easeIn', 'easeOut']) {
+          const pw = new Piecewise(6).update({ ...base, tangents, kink, ease });
+          for (const k of base.keys) expectClose(pw.at(new Float64Array(2), k[0]), [k[1], k[2]], 1e-12);
+        }
+      }
+    }
+  });
+
+  it('a kink turns only the outgoing tangents of inner keys; zero tangents are zero', () => {
+    const pw = new Piecewise(6).update({ ...base, kink: 90 });
+    const n = base.keys.length;
+    // First and last keys keep one tangent; inner ones turn by 90°: (x, y) → (−y, x).
+    expectClose(pw.tangentsOut.subarray(0, 2), pw.tangentsIn.subarray(0, 2), 0);
+    expectClose(pw.tangentsOut.subarray(2 * n - 2, 2 * n), pw.tangentsIn.subarray(2 * n - 2, 2 * n), 0);
+    for (let i = 1; i < n - 1; i++) expectClose([pw.tangentsOut[2 * i], pw.tangentsOut[2 * i + 1]], [-pw.tangentsIn[2 * i + 1], pw.tangentsIn[2 * i]], 1e-15);
+    const z = new Piecewise(6).update({ ...base, tangents: 'zero' });
+    expect(Array.from(z.tangentsIn).every((x) => x === 0)).toBe(true);
+  });
+
+  it('easedTime keeps each key at its time and is non-decreasing; linear is the identity', () => {
+    const lin = new Piecewise(6).update(base);
+    const ease = new Piecewise(6).update({ ...base, ease: 'easeInOut' });
+    let prev = -Infinity;
+    for (let k = 0; k <= 200; k++) {
+      const t = k / 200;
+      expect(lin.easedTime(t)).toBeCloseTo(t, 12);
+      const e = ease.easedTime(t);
+      expect(e).toBeGreaterThanOrEqual(prev - 1e-12);
+      prev = e;
+    }
+    for (const k of base.keys) expect(ease.easedTime(k[0])).toBeCloseTo(k[0], 12);
+    // Ease in and out: at the middle of the first segment exactly its middle; a quarter in, behind.
+    const [t0, t1] = [base.keys[0][0], base.keys[1][0]];
+    expect(ease.easedTime((t0 + t1) / 2)).toBeCloseTo((t0 + t1) / 2, 12);
+    expect(ease.easedTime(t0 + 0.25 * (t1 - t0))).toBeLessThan(t0 + 0.25 * (t1 - t0));
+    // An unknown timing name falls back to linear.
+    expect(Array.from(easeOf('nope'))).toEqual([0, 0, 1, 1]);
+  });
+
+  it('ease in and out is at rest at both ends of a segment; ease in only at the start, ease out only at the end', () => {
+    const [t0, t1] = [base.keys[1][0], base.keys[2][0]];
+    const h = 1e-6 * (t1 - t0);
+    const rate = (name: string, t: number, dir: number) => {
+      const pw = new Piecewise(6).update({ ...base, ease: name });
+      return Math.abs(pw.easedTime(t + dir * h) - pw.easedTime(t)) / h;
+    };
+    // Rate of eased time against time just inside the segment: 0 means at rest there.
+    expect(rate('easeInOut', t0, 1)).toBeLessThan(1e-3);
+    expect(rate('easeInOut', t1, -1)).toBeLessThan(1e-3);
+    expect(rate('easeIn', t0, 1)).toBeLessThan(1e-3);
+    expect(rate('easeIn', t1, -1)).toBeGreaterThan(1.5);
+    expect(rate('easeOut', t0, 1)).toBeGreaterThan(1.5);
+    expect(rate('easeOut', t1, -1)).toBeLessThan(1e-3);
+  });
+
+  it('handles(i) gives the Bézier control points that the path follows on segment i', () => {
+    const pw = new Piecewise(6).update({ ...base, kink: 30 });
+    const h = pw.handles(new Float64Array(8), 1);
+    const [t0, t1] = [base.keys[1][0], base.keys[2][0]];
+    for (const s of [0.2, 0.5, 0.9]) expectClose(pw.at(new Float64Array(2), t0 + s * (t1 - t0)), bezier(new Float64Array(2), h, 2, s), 1e-14);
+  });
+});
+
+describe('trueLength', () => {
+  it('is exact for a line and agrees with a very fine chord table on the default curve', () => {
+    expect(trueLength([0, 0, 3, 4], 2)).toBeCloseTo(5, 13);
+    const pts = controlPoints({ degree: 3, ctrl: CTRL }, new Float64Array(14));
+    const fine = curveLength(arcLengthTable(pts, 2, 20000));
+    expect(Math.abs(trueLength(pts, 2) - fine)).toBeLessThan(1e-8);
+    // The chord sum is below it (a chord is never longer than its arc).
+    expect(curveLength(arcLengthTable(pts, 2, 12))).toBeLessThan(trueLength(pts, 2));
   });
 });
