@@ -239,6 +239,10 @@ for (const lesson of lessons) {
         const search = await page.evaluate(() => location.search);
         const afterParams = await params(page);
         const afterHash = await hashes(page);
+        // The figures skipped as non-readers must really be unchanged.
+        for (const id of Object.keys(afterHash)) {
+          if (beforeHash[id] !== undefined && beforeHash[id] !== afterHash[id]) failures.push(`after ${after}: figure ${id} changed though no change it read was made`);
+        }
         await openLesson(fresh, url(lesson, search));
         const restoredParams = await params(fresh);
         const restoredHash = await hashes(fresh);
@@ -267,11 +271,14 @@ for (const lesson of lessons) {
               .waitForFunction((before) => location.search !== before, beforeSearch, { timeout: 3000 })
               .catch(() => failures.push(`${c.label}: ${what} did not change location.search (still ${JSON.stringify(beforeSearch)})`));
             await frame(page);
-            // Any figure may show the change (a control under one figure can be read by another).
-            const afterHash = await hashes(page);
+            // Any figure that read the parameter may show the change (a control under one figure can be
+            // read by another). The others were not updated, so their last hashes still hold; the
+            // checkpoints below compare every figure afresh.
+            const readers = await page.evaluate((name) => window.__lesson!.readers(name), c.param);
+            const afterHash = { ...beforeHash, ...(await hashes(page, readers)) };
             const afterParams = await params(page);
             if (sameValue(afterParams[c.param], beforeParams[c.param])) failures.push(`${c.label}: ${what} did not change __lesson.params.${c.param}`);
-            if (Object.keys(afterHash).every((id) => afterHash[id] === beforeHash[id])) failures.push(`${c.label}: ${what} changed no figure's pixels`);
+            if (Object.keys(afterHash).every((id) => afterHash[id] === beforeHash[id])) failures.push(`${c.label}: ${what} changed no figure's pixels (read by ${readers.join(', ') || 'no figure'})`);
             await urlChanged;
             beforeHash = afterHash;
             beforeParams = afterParams;

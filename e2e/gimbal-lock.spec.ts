@@ -47,7 +47,7 @@ const degrees = (text: string) => {
 // Embedded, only the gimbal figure is mounted, so each snapshot reads one canvas.
 test('the embedded gimbal figure at lock: 2 degrees of freedom; δ turns the rings, not the object', async ({ page }) => {
   test.setTimeout(test.info().timeout * 2);
-  await openLesson(page, `${URL}?embed=1&figure=gimbal`);
+  await openLesson(page, `${URL}?embed=1&figure=gimbal`, { reveal: false });
   await test.step('the middle angle at ±90° leaves 2 degrees of freedom, anywhere else 3', async () => {
     expect(await readout(page, 'gimbal', 'degrees of freedom')).toEqual({ value: '3', emphasis: false });
     expect((await readout(page, 'gimbal', 'axes that coincide')).value).toBe('none');
@@ -104,7 +104,7 @@ test('the embedded gimbal figure at lock: 2 degrees of freedom; δ turns the rin
 // starts from the defaults again, as a fresh load would.
 test('the full page: Euler paths against slerp, and δ away from lock', async ({ page }) => {
   test.setTimeout(test.info().timeout * 2);
-  await openLesson(page, URL);
+  await openLesson(page, URL, { reveal: false });
 
   await test.step('with the default keys the Euler path turns further than slerp, and the two objects differ midway', async () => {
     const euler = degrees((await readout(page, 'paths', 'Euler path turns in all')).value);

@@ -148,8 +148,12 @@ export async function reveal(page: Page, id?: string): Promise<void> {
   await page.evaluate((figure) => window.__lesson?.reveal?.(figure), id);
 }
 
-/** Pixel hashes of every mounted figure, or of the figures named (each snapshot renders its figure once). */
+/**
+ * Pixel hashes of every figure (mounting any that a lazy page has not yet),
+ * or of the figures named (each snapshot renders its figure once).
+ */
 export async function hashes(page: Page, ids?: string[]): Promise<Record<string, string>> {
+  await revealAll(page, ids);
   return page.evaluate((only) => {
     const out: Record<string, string> = {};
     for (const [id, s] of Object.entries(window.__lesson!.snapshot(only))) out[id] = s.hash;
@@ -158,7 +162,20 @@ export async function hashes(page: Page, ids?: string[]): Promise<Record<string,
 }
 
 export async function snapshots(page: Page): Promise<Record<string, Snap>> {
+  await revealAll(page);
   return page.evaluate(() => window.__lesson!.snapshot() as Record<string, Snap>);
+}
+
+/** Mounts every figure (or those named) not mounted yet; when all are, it costs one round trip. */
+async function revealAll(page: Page, ids?: string[]): Promise<void> {
+  await page.evaluate(async (only) => {
+    const l = window.__lesson;
+    if (!l?.mounted) return;
+    const live = l.mounted();
+    const missing = (only ?? l.figures).filter((id) => l.figures.includes(id) && !live.includes(id));
+    if (missing.length === l.figures.length && !only) await l.reveal();
+    else for (const id of missing) await l.reveal(id);
+  }, ids);
 }
 
 export async function params(page: Page): Promise<Params> {

@@ -39,7 +39,7 @@ function numbers(text: string): number[] {
 test.describe('quaternions: matrix → quaternion', () => {
   // One page for the half-turn about y: the readouts, then the picture without the slides’ result.
   test('half-turn about y: the slides’ method divides by x = 0 and is flagged, Shepperd’s is right, and the figure shows it', async ({ page }) => {
-    await openLesson(page, `${PAGE}?convAxis=y&convAngle=180`);
+    await openLesson(page, `${PAGE}?convAxis=y&convAngle=180`, { reveal: false });
     await test.step('half-turn about y: the slides’ method divides by x = 0 and is flagged; Shepperd’s is right', async () => {
       const r = await readouts(page, 'convert');
       expect(r['slides’ method'].value).toBe('division by zero: x = 0');
@@ -49,20 +49,20 @@ test.describe('quaternions: matrix → quaternion', () => {
       expect(r['Shepperd’s method'].value).toBe('correct');
       expect(r['Shepperd’s method'].emphasis).toBe(false);
       expect(numbers(r['Shepperd'].value)).toEqual([0, 0, 1, 0]);
-      expect(r['Shepperd divides by'].value).toBe('4y² = 4.000');
+      expect(r['Shepperd’s largest candidate'].value).toBe('4y² = 4.000, so it divides by 4y = 4.000');
     });
 
     await test.step('the figure draws differently when the slides’ result is missing', async () => {
       await reveal(page, 'convert');
-      const broken = (await hashes(page)).convert;
+      const broken = (await hashes(page, ['convert'])).convert;
       await set(page, { convAxis: 'x' });
-      const working = (await hashes(page)).convert;
+      const working = (await hashes(page, ['convert'])).convert;
       expect(broken).not.toBe(working);
     });
   });
 
   test('half-turns about z and (0, 1, 1) fail the same way; about x the fallback works', async ({ page }) => {
-    await openLesson(page, `${PAGE}?convAngle=180`);
+    await openLesson(page, `${PAGE}?convAngle=180`, { reveal: false });
     for (const axis of ['z', 'yz']) {
       await set(page, { convAxis: axis });
       const r = await readouts(page, 'convert');
@@ -77,7 +77,7 @@ test.describe('quaternions: matrix → quaternion', () => {
   });
 
   test('an axis 1e-8 rad from y gives a finite but wrong (too short) result; off the half-turn both agree', async ({ page }) => {
-    await openLesson(page, `${PAGE}?convAxis=ytip&convAngle=180`);
+    await openLesson(page, `${PAGE}?convAxis=ytip&convAngle=180`, { reveal: false });
     let r = await readouts(page, 'convert');
     expect(r['slides’ method'].emphasis).toBe(true);
     // Finite, but y comes out near 0.95: not a unit quaternion.
@@ -95,7 +95,7 @@ test.describe('quaternions: matrix → quaternion', () => {
 
 test.describe('quaternions: the algebra', () => {
   test('q1·q2 and q2·q1 differ for different axes and agree for the same axis', async ({ page }) => {
-    await openLesson(page, PAGE);
+    await openLesson(page, PAGE, { reveal: false });
     let r = await readouts(page, 'product');
     expect(numbers(r['q1·q2'].value)).toEqual([0.5, 0.5, 0.5, 0.5]);
     expect(numbers(r['q2·q1'].value)).toEqual([0.5, 0.5, 0.5, -0.5]);
@@ -119,7 +119,7 @@ test.describe('quaternions: the algebra', () => {
   });
 
   test('a longer q1: |q1 q2| = |q1||q2|, and its inverse is not its conjugate', async ({ page }) => {
-    await openLesson(page, `${PAGE}?q1Length=2`);
+    await openLesson(page, `${PAGE}?q1Length=2`, { reveal: false });
     const r = await readouts(page, 'product');
     expect(r['|q1| |q2| = |q1·q2|'].value).toBe('2.000 × 1.000 = 2.000');
     expect(numbers(r['q1⁻¹ = q̄1 / |q1|²'].value)).toEqual([0.354, -0.354, 0, 0]);
@@ -127,7 +127,7 @@ test.describe('quaternions: the algebra', () => {
   });
 
   test('the same axis: both orders of composition end at the same pose', async ({ page }) => {
-    await openLesson(page, `${PAGE}?q1Axis=z&q2Axis=z&q1Angle=30&q2Angle=100`);
+    await openLesson(page, `${PAGE}?q1Axis=z&q2Axis=z&q1Angle=30&q2Angle=100`, { reveal: false });
     let r = await readouts(page, 'compose');
     expect(r['the two end poses differ by'].value).toBe('0.0°');
     await set(page, { q2Axis: 'x' });
@@ -138,7 +138,7 @@ test.describe('quaternions: the algebra', () => {
 
 test.describe('quaternions: rotating a point', () => {
   test('A + B + C = p′, |p′| = |p|, and A vanishes at 90°', async ({ page }) => {
-    await openLesson(page, PAGE);
+    await openLesson(page, PAGE, { reveal: false });
     for (const angle of [0, 45, 90, 180, 300]) {
       await set(page, { angle });
       const r = await readouts(page, 'rotate');

@@ -28,7 +28,7 @@ async function set(page: Page, values: Record<string, unknown>): Promise<void> {
 
 test.describe('lesson slerp', () => {
   test('the shortest-path toggle changes the params, the path taken and the pixels', async ({ page }) => {
-    await openLesson(page, `${URL}?angle=250`);
+    await openLesson(page, `${URL}?angle=250`, { reveal: false });
     expect((await params(page)).shortestPath).toBe(true);
     expect(await readout(page, 'cover', 'slerp heads for')).toContain('−q₁');
     expect(degrees(await readout(page, 'cover', 'ω used'))).toBeCloseTo(55, 2);
@@ -50,7 +50,7 @@ test.describe('lesson slerp', () => {
   });
 
   test('at t = 0.5 slerp has turned exactly half the total; nlerp catches up there too', async ({ page }) => {
-    await openLesson(page, `${URL}?t=0.5`);
+    await openLesson(page, `${URL}?t=0.5`, { reveal: false });
     for (const angle of [170, 100, 300]) {
       await set(page, { angle, shortestPath: angle < 180 });
       const total = degrees(await readout(page, 'compare', 'slerp turns in all'));
@@ -62,13 +62,13 @@ test.describe('lesson slerp', () => {
   });
 
   test('away from the middle nlerp lags slerp: ω = 90°, t = ¼ gives 36.9° against 45°', async ({ page }) => {
-    await openLesson(page, `${URL}?angle=180&t=0.25`);
+    await openLesson(page, `${URL}?angle=180&t=0.25`, { reveal: false });
     expect(degrees(await readout(page, 'compare', 'slerp: angle from q₀'))).toBeCloseTo(45, 1);
     expect(degrees(await readout(page, 'compare', 'nlerp: angle from q₀'))).toBeCloseTo(36.9, 1);
   });
 
   test('lerp’s quaternion shrinks to cos(ω/2) halfway', async ({ page }) => {
-    await openLesson(page, `${URL}?angle=180&t=0.5`);
+    await openLesson(page, `${URL}?angle=180&t=0.5`, { reveal: false });
     expect(Number(await readout(page, 'arc', '|lerp q(t)|'))).toBeCloseTo(Math.SQRT1_2, 3);
     await set(page, { t: 0 });
     expect(Number(await readout(page, 'arc', '|lerp q(t)|'))).toBeCloseTo(1, 3);
@@ -76,19 +76,19 @@ test.describe('lesson slerp', () => {
 
   // One page without a query for both: the second starts from the defaults again.
   test('the method checkboxes and the branch readout, on the default page', async ({ page }) => {
-    await openLesson(page, URL);
+    await openLesson(page, URL, { reveal: false });
     await test.step('each method checkbox hides its object and samples; all off still draws the circle', async () => {
       await reveal(page, 'arc');
-      const base = (await hashes(page)).arc;
+      const base = (await hashes(page, ['arc'])).arc;
       const seen = new Set([base]);
       for (const name of ['showLerp', 'showNlerp', 'showSlerp']) {
         await set(page, { showLerp: true, showNlerp: true, showSlerp: true, [name]: false });
-        const h = (await hashes(page)).arc;
+        const h = (await hashes(page, ['arc'])).arc;
         expect(seen.has(h), `${name} off gives a picture of its own`).toBe(false);
         seen.add(h);
       }
       await set(page, { showLerp: false, showNlerp: false, showSlerp: false });
-      const snap = await page.evaluate(() => window.__lesson!.snapshot().arc);
+      const snap = await page.evaluate(() => window.__lesson!.snapshot(['arc']).arc);
       expect(snap.nonBackground).toBeGreaterThan(0.01);
     });
 

@@ -16,6 +16,7 @@ import {
   appliedAngles,
   axisLetterOfRing,
   endAngles,
+  eulerAxisIsFixed,
   eulerOrientationAt,
   interpolationSequenceOf,
   KEY_ORDER,
@@ -119,7 +120,7 @@ export default defineLesson({
       description:
         'Three nested rings carry an object: the outer ring turns on a fixed base, the middle ring inside it, the inner ring inside that, each about its own axis, in the chosen rotation order. ' +
         'When the middle angle reaches plus or minus 90 degrees the outer and inner axes line up (gimbal lock) and only two degrees of freedom remain; ' +
-        'then the compensation δ, which turns the first and third angles by opposite amounts, moves the rings but not the object.',
+        'then the compensation δ, which changes the first and third angles by plus or minus δ so that the outer and inner rings turn equally and oppositely about their shared line, moves the rings but not the object.',
       controls: ['seq', 'a1', 'a2', 'a3', 'comp'],
       scene: createGimbalScene,
       readouts: (p) => {
@@ -160,7 +161,7 @@ export default defineLesson({
       title: 'Interpolating Euler angles against slerp',
       description:
         'Two views of the same motion from a start to an end orientation. Left: the three Euler angles are interpolated each on its own; right: slerp interpolates the orientation along the shortest great arc. ' +
-        'On a guide sphere, dots at equal steps of time trace the path of the object’s nose; the Euler path wanders and its dots are unevenly spaced, while on the slerp side the nose moves along an arc of a circle around the drawn slerp axis with evenly spaced dots (a great circle of the sphere only when the nose is at right angles to that axis).',
+        'On a guide sphere, dots at equal steps of time trace the path of the object’s nose; the Euler path in general wanders and its dots are unevenly spaced, while on the slerp side the nose moves along an arc of a circle around the drawn slerp axis with evenly spaced dots (a great circle of the sphere only when the nose is at right angles to that axis).',
       controls: ['t', 'seq', 'pathSeq', 'from1', 'from2', 'from3', 'to1', 'to2', 'to3', 'fin'],
       scene: createPathsScene,
       plots: [
@@ -178,7 +179,7 @@ export default defineLesson({
             return { x: tAxis, y: [s.euler, s.slerp] };
           },
           cursor: (p) => p.t,
-          summary: (_, d) => {
+          summary: (p, d) => {
             const e = Array.from(d.y[0]);
             const sl = Array.from(d.y[1]);
             const lo = Math.min(...e);
@@ -186,9 +187,11 @@ export default defineLesson({
             const s0 = sl[0].toFixed(0);
             if (hi < 0.5 && sl[0] < 0.5) return 'Start and end are the same orientation: neither method turns the object.';
             if (e.every((x, i) => Math.abs(x - sl[i]) < 0.5)) return `Both turn at a constant ${s0} degrees per unit of time: here the Euler angles happen to turn about one fixed axis too.`;
-            return hi - lo < 1
-              ? `Interpolating the angles, the object turns at a steady ${lo.toFixed(0)} degrees per unit of time, but about an axis that wanders; slerp turns at a constant ${s0} about one axis.`
-              : `Interpolating the angles, the object turns between ${lo.toFixed(0)} and ${hi.toFixed(0)} degrees per unit of time; slerp turns at a constant ${s0}.`;
+            if (hi - lo >= 1) return `Interpolating the angles, the object turns between ${lo.toFixed(0)} and ${hi.toFixed(0)} degrees per unit of time; slerp turns at a constant ${s0}.`;
+            // Steady but not slerp's speed: the longer way is either the long way round one axis or a wandering axis.
+            const { iseq } = pathKeys(p);
+            const way = eulerAxisIsFixed(sC, sD, iseq) ? 'about one fixed axis, but the long way round' : 'about an axis that wanders';
+            return `Interpolating the angles, the object turns at a steady ${lo.toFixed(0)} degrees per unit of time, more than slerp’s constant ${s0}: it goes a longer way, ${way}.`;
           },
         },
       ],

@@ -197,3 +197,40 @@ export function slerpAxis(outAxis: Float64Array, a0: ArrayLike<number>, a1: Arra
   }
   return theta;
 }
+
+const sE0 = new Float64Array(4);
+const sE1 = new Float64Array(4);
+const sInv = new Float64Array(4);
+const sRef = new Float64Array(3);
+
+/**
+ * Whether naive Euler interpolation from a0 to a1 (radians, in seq) turns the
+ * object about one fixed world axis: the turn so far, q(t)·q(0)⁻¹, keeps its
+ * axis for n equal steps of t (compared with the step where its vector part
+ * is longest, so a full turn, whose axis is lost, does not count against it).
+ */
+export function eulerAxisIsFixed(a0: ArrayLike<number>, a1: ArrayLike<number>, seq: EulerSequence, n = 16): boolean {
+  eulerOrientationAt(sE0, a0, a1, seq, 0);
+  conjugate(sInv, sE0);
+  let best = 0;
+  for (let i = 1; i <= n; i++) {
+    multiply(sRel, eulerOrientationAt(sE1, a0, a1, seq, i / n), sInv);
+    const len = Math.hypot(sRel[0], sRel[1], sRel[2]);
+    if (len > best) {
+      best = len;
+      sRef[0] = sRel[0] / len;
+      sRef[1] = sRel[1] / len;
+      sRef[2] = sRel[2] / len;
+    }
+  }
+  if (best < 1e-9) return true; // no turn at all (or whole turns only): no axis to wander
+  for (let i = 1; i <= n; i++) {
+    multiply(sRel, eulerOrientationAt(sE1, a0, a1, seq, i / n), sInv);
+    // |v × ref| is the part of the turn so far that is not about the reference axis.
+    const cx = sRel[1] * sRef[2] - sRel[2] * sRef[1];
+    const cy = sRel[2] * sRef[0] - sRel[0] * sRef[2];
+    const cz = sRel[0] * sRef[1] - sRel[1] * sRef[0];
+    if (Math.hypot(cx, cy, cz) > 1e-6) return false;
+  }
+  return true;
+}

@@ -172,7 +172,7 @@ export default defineLesson({
     convert: {
       title: 'Matrix to quaternion: the slides’ method against Shepperd’s',
       description:
-        'A rotation q is turned into its matrix and back into a quaternion twice. Left, Shepperd’s method, which divides by the largest of four candidates; right, the slides’ method, which divides by s, or by x when s is near zero. Each view shows the input as a ghost and the result as a solid object; a result that is not finite cannot be drawn and the ghost turns red. Below, the matrix and the four candidates.',
+        'A rotation q is turned into its matrix and back into a quaternion twice. Left, Shepperd’s method, which takes the square root of the largest of four candidates and divides by four times that component; right, the slides’ method, which divides by s, or by x when s is near zero. Each view shows the input as a ghost and the result as a solid object; a result that is not finite cannot be drawn and the ghost turns red. Below, the matrix and the four candidates.',
       controls: ['convAxis', 'convAngle'],
       scene: createConvertScene,
       readouts: (p: Params) => {
@@ -184,7 +184,11 @@ export default defineLesson({
           { label: 'input q (s; x, y, z)', value: quat(c.q) },
           { label: 'Shepperd', value: quat(c.robust) },
           { label: 'Shepperd’s method', value: c.robustOk ? 'correct' : 'wrong', emphasis: !c.robustOk },
-          { label: 'Shepperd divides by', value: `4${COMPONENT_NAMES[k]}² = ${num(c.candidates[k])}` },
+          // Shepperd's divisor is 4 × the component, 4 · ½√candidate = 2√candidate, not the candidate itself.
+          {
+            label: 'Shepperd’s largest candidate',
+            value: `4${COMPONENT_NAMES[k]}² = ${num(c.candidates[k])}, so it divides by 4${COMPONENT_NAMES[k]} = ${num(2 * Math.sqrt(c.candidates[k]))}`,
+          },
           { label: 'slides', value: quat(c.slides), emphasis: slidesBad },
           { label: 'slides’ method', value: verdict, emphasis: slidesBad },
         ];

@@ -115,7 +115,7 @@ export class Conversion {
   readonly slides = new Float64Array(4);
   /** Shepperd's candidates [4x², 4y², 4z², 4s²]. */
   readonly candidates = new Float64Array(4);
-  /** Index (0 x, 1 y, 2 z, 3 s) of the candidate Shepperd's method divides by. */
+  /** Index (0 x, 1 y, 2 z, 3 s) of the largest candidate: Shepperd's method takes its root and divides by 2√ of it. */
   pick = 3;
   /** Whether the slides' method took its fallback (s near zero), dividing by x. */
   fallback = false;

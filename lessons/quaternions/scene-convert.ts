@@ -3,8 +3,8 @@
  * slides' method (right). Each view shows the input rotation as a ghost and
  * the converted result as the solid object; when the slides' result is not
  * finite there is nothing to draw and the ghost turns red. Bottom: the
- * matrix, and the four candidates 4s², 4x², 4y², 4z² with the one each method
- * divides by.
+ * matrix, and the four candidates 4s², 4x², 4y², 4z² with the one whose
+ * square root each method takes (it then divides by 4 × that component).
  */
 import type { MeshLambertMaterial } from 'three';
 import { figureScene } from '../../src/render/figure';
@@ -52,7 +52,7 @@ export function createConvertScene(ctx: SceneContext<Params>) {
         orient(objects[0], conv.robust);
         const narrow = left.width < 330;
         labels.add('Shepperd (robust)', left.x + 8, left.y + 8, 'title');
-        labels.add(narrow ? '÷ the largest candidate' : 'divides by the largest candidate', left.x + 8, left.y + 26, 'muted');
+        labels.add(narrow ? '√ largest candidate' : '√ of the largest candidate', left.x + 8, left.y + 26, 'muted');
         labels.add(conv.robustOk ? '✓ same rotation as q' : '✗ not the same rotation', left.x + 8, left.y + left.height - 22, conv.robustOk ? 'qn-good' : 'qn-bad');
 
         // Right: the slides' result, or a red ghost where it has none.
@@ -86,7 +86,7 @@ export function createConvertScene(ctx: SceneContext<Params>) {
           labels.at(chart, `${cell(m[r])} ${cell(m[3 + r])} ${cell(m[6 + r])}`, 10, ch - 26 - 16 * r, 0, 0, 0, 'qn-matrix');
         }
 
-        // Bottom right: the candidates, the one Shepperd divides by, the ones the slides use.
+        // Bottom right: the candidates, the largest (Shepperd's), the one the slides take the root of.
         const x0 = Math.max(150, cw * 0.42);
         const slot = (cw - x0 - 8) / 4;
         const base = 18, topPad = 36;
@@ -103,8 +103,8 @@ export function createConvertScene(ctx: SceneContext<Params>) {
           bars.placeRect(c + 1, bx, base, bx + bw, top, pick ? palette.green : palette.muted, 1);
           labels.at(chart, NAMES[c], bx, base, 0, 0, 3, pick ? 'qn-good' : 'muted');
           labels.at(chart, num(value, 2), bx, top, 0, 0, -16, pick ? 'qn-good' : '');
-          const slidesDivisor = conv.fallback ? idx === 0 : idx === 3;
-          if (slidesDivisor) labels.at(chart, 'slides ÷', bx - 6, top, 0, 0, -32, value < 1e-9 ? 'qn-bad' : 'muted');
+          const slidesRoot = conv.fallback ? idx === 0 : idx === 3;
+          if (slidesRoot) labels.at(chart, 'slides √', bx - 6, top, 0, 0, -32, value < 1e-9 ? 'qn-bad' : 'muted');
         }
         bars.count = 5;
       },

@@ -74,7 +74,7 @@ export default defineLesson({
         const omega = slerpOmega(q0, q1, p.shortestPath);
         const branch = slerpBranch(q0, q1, p.shortestPath);
         return [
-          { label: 'ω = arccos(q₀·q₁)', value: deg(omega) },
+          { label: 'ω = arccos|q₀·q₁| (shorter arc)', value: deg(omega) },
           { label: 'rotation 2ω', value: deg(2 * omega) },
           { label: '|lerp q(t)|', value: formatNumber(quatNormAt('lerp', q0, q1, p.t, p.shortestPath), 3) },
           { label: 'slerp branch', value: BRANCH_TEXT[branch], emphasis: branch !== 'great-arc' },

@@ -24,7 +24,9 @@ export type InterpolationMethod = 'lerp' | 'nlerp' | 'slerp';
 
 /**
  * slerp falls back to nlerp when a·b > 1 − SLERP_NLERP_THRESHOLD, i.e. when
- * ω < ≈ 1.41e-3 rad and sin ω is too small to divide by accurately. There
+ * ω < ≈ 1.41e-3 rad: a safety margin before the rounded a·b reaches 1 and the
+ * weights become 0/0 (above it the textbook weights are still accurate, since
+ * they tend to 1 − t and t and an error in ω barely moves them). There
  * nlerp's point is off slerp's by at most ≈ 4.5e-11 rad along the arc
  * (max over t of |atan2(t sin ω, 1 − t + t cos ω) − tω|).
  */
@@ -230,7 +232,7 @@ export function slerp(
   if (d > 1) d = 1;
   else if (d < -1) d = -1;
   if (d > 1 - SLERP_NLERP_THRESHOLD) {
-    // Nearly parallel: sin ω ≈ 0, dividing by it would amplify round-off.
+    // Nearly parallel: keep clear of sin ω = 0 (0/0); nlerp is within 5e-11 rad here.
     return nlerpSigned(out, ax, ay, az, aw, bx, by, bz, bw, t);
   }
   if (d < SLERP_NLERP_THRESHOLD - 1) {

@@ -74,6 +74,8 @@ export interface LessonHook {
   reveal(id?: string): Promise<void>;
   /** Which figures have a live stage now. */
   mounted(): string[];
+  /** Mounted figures that read `name` in their last update (the only ones a change of it can redraw). */
+  readers(name: string): string[];
   frame(): Promise<void>;
   /** Renders and hashes the figures (all mounted ones, or those named). */
   snapshot(ids?: string[]): Record<string, Snapshot>;
@@ -632,6 +634,9 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     }
   });
 
+  // Readouts are text: every figure shows them from the start, mounted or not (plots wait for the mount).
+  for (const f of figures) if (f.readouts && f.def.readouts) writeReadouts(f.readouts, f.def.readouts(f.view));
+
   // Figures near the first screen mount at once (the observers answer a frame later).
   const firstScreen = window.innerHeight * 1.75;
   for (const f of figures) {
@@ -697,6 +702,7 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     ready,
     reveal,
     mounted: () => figures.filter((f) => f.stage).map((f) => f.id),
+    readers: (name) => figures.filter((f) => f.stage && (f.used.size === 0 || f.used.has(name))).map((f) => f.id),
     async frame() {
       await mountedNow();
       for (const f of figures) f.stage?.renderNow();

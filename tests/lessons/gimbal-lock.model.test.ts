@@ -13,6 +13,7 @@ import {
   appliedAngles,
   axisLetterOfRing,
   endAngles,
+  eulerAxisIsFixed,
   eulerOrientationAt,
   interpolationSequenceOf,
   KEY_ORDER,
@@ -182,5 +183,24 @@ describe('keysInSequence: the same two orientations in another interpolation ord
     expect(interpolationSequenceOf({ seq: 'ZXY', pathSeq: KEY_ORDER })).toBe('ZXY');
     expect(interpolationSequenceOf({ seq: 'ZXY', pathSeq: 'yzx' })).toBe('yzx');
     expect(interpolationSequenceOf({ seq: 'ZXY' })).toBe('ZXY');
+  });
+});
+
+describe('eulerAxisIsFixed: does the interpolated-angles motion keep one world axis?', () => {
+  const r = (a: number[]) => Float64Array.from(a, (x) => x * DEG);
+  it('one angle changing: a fixed axis, for every order, even the long way round', () => {
+    for (const seq of EULER_SEQUENCES) {
+      expect(eulerAxisIsFixed(r([170, 0, 0]), r([-170, 0, 0]), seq), seq).toBe(true);
+      expect(eulerAxisIsFixed(r([0, 0, 0]), r([0, 0, 120]), seq), seq).toBe(true);
+    }
+    // A full turn, at which the turn so far has no axis, does not count as wandering.
+    expect(eulerAxisIsFixed(r([-180, 0, 0]), r([180, 0, 0]), 'xyz')).toBe(true);
+    expect(eulerAxisIsFixed(r([10, 20, 30]), r([10, 20, 30]), 'xyz')).toBe(true);
+  });
+  it('two ring angles changing: the inner axis moves with the outer ring, so the axis wanders', () => {
+    expect(eulerAxisIsFixed(r([0, 0, 0]), r([90, 0, 90]), 'xyz')).toBe(false);
+    expect(eulerAxisIsFixed(r([0, 0, 0]), r([120, 60, 150]), 'xyz')).toBe(false);
+    // Only the outer ring's angle changing (xyz: the third angle) turns about a world axis.
+    expect(eulerAxisIsFixed(r([20, 40, 0]), r([20, 40, 150]), 'xyz')).toBe(true);
   });
 });

@@ -6,9 +6,21 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { DEG } from '../../src/core/angles';
-import { eulerToQuat, gimbalAxes, lockCompensation, type EulerSequence } from '../../src/core/euler';
-import { angleBetween, conjugate, multiply, rotatePoint, toAxisAngle } from '../../src/core/quaternion';
-import { angleSlotOfRing, appliedAngles, axisLetterOfRing, slerpAxis, slerpOrientationAt, totalTurn } from '../../lessons/gimbal-lock/model';
+import { EULER_SEQUENCES, eulerToQuat, gimbalAxes, lockCompensation, quatToEuler, type EulerSequence } from '../../src/core/euler';
+import { angleBetween, conjugate, fromAxisAngle, multiply, rotatePoint, toAxisAngle } from '../../src/core/quaternion';
+import { defaults } from '../../src/ui/params';
+import lesson from '../../lessons/gimbal-lock/lesson';
+import {
+  angleSlotOfRing,
+  appliedAngles,
+  axisLetterOfRing,
+  eulerOrientationAt,
+  keysInSequence,
+  ringFrames,
+  slerpAxis,
+  slerpOrientationAt,
+  totalTurn,
+} from '../../lessons/gimbal-lock/model';
 
 const md = readFileSync(new URL('../../lessons/gimbal-lock/lesson.md', import.meta.url), 'utf8');
 
@@ -110,5 +122,98 @@ describe('gimbal-lock lesson: the keyed answers', () => {
     within(totalTurn('slerp', a0, a1, 'xyz', 240) / DEG, q);
     expect(totalTurn('euler', a0, a1, 'xyz', 240) / DEG).toBeCloseTo(200, 6);
     expect(md).not.toContain('::: question numeric 340');
+  });
+});
+
+describe('gimbal-lock lesson: the numbers and claims of the prose and captions', () => {
+  const flat = md.replace(/\s+/g, ' ');
+
+  it('xyz with (a, b, c) and ZYX with (c, b, a): the object and all three rings are the same', () => {
+    expect(flat).toContain('the object and the rings end up exactly the same');
+    const ringsOf = (a: number[], seq: EulerSequence) => {
+      const r = [new Float64Array(4), new Float64Array(4), new Float64Array(4)];
+      ringFrames(r[0], r[1], r[2], rad(a), seq);
+      return r;
+    };
+    const x = ringsOf([30, 35, 25], 'xyz'), z = ringsOf([25, 35, 30], 'ZYX');
+    for (let n = 0; n < 3; n++) expect(angleBetween(x[n], z[n])).toBeLessThan(1e-12);
+  });
+
+  it('at the lock δ changes the first and third angles by ±δ, and the outer ring turns by δ or −δ', () => {
+    expect(flat).toContain('the outer ring turns by $\\delta$ or $-\\delta$ (depending on the order and on the sign of the middle angle)');
+    let sameSign = 0, outerMinus = 0, outerPlus = 0;
+    for (const seq of EULER_SEQUENCES) {
+      for (const b of [90, -90]) {
+        const d = lockCompensation(new Float64Array(3), rad([0, b, 0]), seq, 30 * DEG);
+        expect(Math.abs(d[0] / DEG)).toBeCloseTo(30, 12);
+        expect(Math.abs(d[2] / DEG)).toBeCloseTo(30, 12);
+        if (Math.sign(d[0]) === Math.sign(d[2])) sameSign++;
+        if (d[angleSlotOfRing(seq, 0)] < 0) outerMinus++;
+        else outerPlus++;
+      }
+    }
+    // Not "opposite amounts" in general: half the cases move both angles the same way.
+    expect(sameSign).toBe(12);
+    expect(outerMinus).toBeGreaterThan(0);
+    expect(outerPlus).toBeGreaterThan(0);
+  });
+
+  it('a half turn about (1, 1, 0)/√2 swaps x and y, reverses z, and has xyz angles (180°, 0°, 90°)', () => {
+    expect(flat).toContain('Its `xyz` angles turn out to be $(180°, 0°, 90°)$');
+    const q = fromAxisAngle(new Float64Array(4), [Math.SQRT1_2, Math.SQRT1_2, 0], Math.PI);
+    const p = new Float64Array(3);
+    for (const [v, w] of [[[1, 0, 0], [0, 1, 0]], [[0, 1, 0], [1, 0, 0]], [[0, 0, 1], [0, 0, -1]]]) {
+      rotatePoint(p, q, v);
+      for (let i = 0; i < 3; i++) expect(p[i]).toBeCloseTo(w[i], 12);
+    }
+    const e = quatToEuler(new Float64Array(3), q, 'xyz');
+    expect(Array.from(e, (a) => a / DEG).map((a) => Math.round(a * 1e9) / 1e9)).toEqual([180, 0, 90]);
+    // It no longer gives away the numeric question's 120°.
+    const i = md.indexOf('## From a rotation back to three angles');
+    expect(md.slice(i, md.indexOf('::: question', i))).not.toContain('120');
+  });
+
+  it('xyz keys interpolated in ZYX: the same path, except at the lock and for a key angle of −180°', () => {
+    expect(flat).toContain('unless a key has an angle of $-180°$, which the rewrite turns into $180°$');
+    const worst = (k0: number[], k1: number[]) => {
+      const b0 = new Float64Array(3), b1 = new Float64Array(3);
+      keysInSequence(b0, b1, rad(k0), rad(k1), 'xyz', 'ZYX');
+      let w = 0;
+      for (let i = 0; i <= 20; i++) {
+        const p = eulerOrientationAt(new Float64Array(4), rad(k0), rad(k1), 'xyz', i / 20);
+        const r = eulerOrientationAt(new Float64Array(4), b0, b1, 'ZYX', i / 20);
+        w = Math.max(w, angleBetween(p, r) / DEG);
+      }
+      return w;
+    };
+    expect(worst([10, 20, 30], [-170, 80, 180])).toBeLessThan(1e-9);
+    expect(worst([-180, 0, 0], [120, 60, 150])).toBeGreaterThan(10);
+    expect(worst([0, 0, 0], [120, 90, 150])).toBeGreaterThan(10);
+  });
+
+  it('the caption and the nose-path answer name the axis by the label the figure draws', () => {
+    const scene = readFileSync(new URL('../../lessons/gimbal-lock/scene-paths.ts', import.meta.url), 'utf8');
+    expect(scene).toContain("'slerp’s one axis'");
+    expect(md.match(/the axis line labelled "slerp’s one axis"|the axis line\n> labelled "slerp’s one axis"/g)).toHaveLength(2);
+    expect(md).not.toContain('black');
+  });
+
+  it('the speed plot says why a steady Euler speed is not slerp\'s: the long way round one axis, or a wandering axis', () => {
+    const plot = lesson.figures.paths.plots![0];
+    const summary = (over: Record<string, number>) => {
+      const p = { ...defaults(lesson.params), ...over };
+      return plot.summary!(p, plot.data(p));
+    };
+    // 170° → −170°: a steady 340 against slerp's 20, about the fixed x axis.
+    expect(summary({ from1: 170, to1: -170, to2: 0, to3: 0 })).toBe(
+      'Interpolating the angles, the object turns at a steady 340 degrees per unit of time, more than slerp’s constant 20: it goes a longer way, about one fixed axis, but the long way round.',
+    );
+    // First and third angles at 90° per unit of time, the middle at 0: a steady √2·90 ≈ 127 (the two rates stay at right
+    // angles), but the inner axis turns with the outer ring, so the axis wanders; slerp needs 120.
+    expect(summary({ from1: 0, from2: 0, from3: 0, to1: 90, to2: 0, to3: 90 })).toBe(
+      'Interpolating the angles, the object turns at a steady 127 degrees per unit of time, more than slerp’s constant 120: it goes a longer way, about an axis that wanders.',
+    );
+    // The defaults: the speed changes.
+    expect(summary({})).toMatch(/^Interpolating the angles, the object turns between \d+ and \d+ degrees per unit of time; slerp turns at a constant \d+\.$/);
   });
 });

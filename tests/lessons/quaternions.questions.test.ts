@@ -6,8 +6,26 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { DEG } from '../../src/core/angles';
-import { angleBetween, fromAxisAngle, fromMat3, fromMat3Slides, fromMat3Unchecked, multiply, rotatePoint, shepperdCandidates, toAxisAngle, toMat3 } from '../../src/core/quaternion';
-import { negate, pureQuat, sameComponents, sandwich } from '../../lessons/quaternions/model';
+import {
+  angleBetween,
+  conjugate,
+  fromAxisAngle,
+  fromMat3,
+  fromMat3Slides,
+  fromMat3Unchecked,
+  inverse,
+  multiply,
+  norm,
+  rotatePoint,
+  rotationTerms,
+  scale,
+  shepperdCandidates,
+  toAxisAngle,
+  toMat3,
+} from '../../src/core/quaternion';
+import { defaults } from '../../src/ui/params';
+import lesson from '../../lessons/quaternions/lesson';
+import { AXES, negate, pureQuat, sameComponents, sandwich } from '../../lessons/quaternions/model';
 
 const md = readFileSync(new URL('../../lessons/quaternions/lesson.md', import.meta.url), 'utf8');
 
@@ -25,6 +43,21 @@ function keyed(prompt: string): string[] {
   return [...block.matchAll(/^- \[x\] (.*?) ::/gm)].map((m) => m[1]);
 }
 
+/** The options of the choice question starting with `prompt`: the text before "::" and whether it is keyed. */
+function options(prompt: string): { text: string; keyed: boolean }[] {
+  const i = md.indexOf(`::: question choice\n${prompt}`);
+  expect(i, `the question "${prompt}" in lesson.md`).toBeGreaterThanOrEqual(0);
+  const block = md.slice(i, md.indexOf('\n:::', i + 20));
+  return [...block.matchAll(/^- \[( |x)\] (.*?) ::/gm)].map((m) => ({ text: m[2], keyed: m[1] === 'x' }));
+}
+
+/** A quaternion written (s;\ x, y, z) with entries ±\frac12, in the core's [x, y, z, w] order. */
+function halves(tuple: string): number[] {
+  const v = tuple.split(/;\\ |, /).map((t) => (t.trim() === '\\frac12' ? 0.5 : t.trim() === '-\\frac12' ? -0.5 : NaN));
+  expect(v.every(Number.isFinite), tuple).toBe(true);
+  return [v[1], v[2], v[3], v[0]];
+}
+
 const within = (value: number, q: { answer: number; tol: number }) => expect(Math.abs(value - q.answer)).toBeLessThanOrEqual(q.tol);
 const X = [1, 0, 0], Y = [0, 1, 0], Z = [0, 0, 1];
 const rot = (axis: number[], deg: number) => fromAxisAngle(new Float64Array(4), axis, deg * DEG);
@@ -33,9 +66,22 @@ const expectQuat = (q: ArrayLike<number>, xyzw: number[]) => xyzw.forEach((v, i)
 
 describe('quaternions lesson: the product questions', () => {
   it('quarter turns about x and y: same scalar part, z differs in sign; two rotations by 120°', () => {
-    expect(keyed('$q_1$ is a quarter turn about $x$ and $q_2$ a quarter turn about $y$.')).toEqual([
-      'Same scalar part; the vector parts differ by $2\\,\\mathbf{v}_1 \\times \\mathbf{v}_2$',
-    ]);
+    // Each option names the two products; only the keyed one has both right.
+    const opts = options('$q_1$ is a quarter turn about $x$ and $q_2$ a quarter turn about $y$.');
+    expect(opts).toHaveLength(4);
+    const q12 = multiply(q4(), rot(X, 90), rot(Y, 90)), q21 = multiply(q4(), rot(Y, 90), rot(X, 90));
+    for (const o of opts) {
+      const t = [...o.text.matchAll(/\(([^()]*)\)/g)].map((m) => halves(m[1]));
+      expect(t.length, o.text).toBeGreaterThanOrEqual(1);
+      // "Both are (…)" names one tuple for the two products.
+      const [a, b] = t.length === 1 ? [t[0], t[0]] : t;
+      const right = a.every((v, i) => Math.abs(v - q12[i]) < 1e-12) && b.every((v, i) => Math.abs(v - q21[i]) < 1e-12);
+      expect(right, o.text).toBe(o.keyed);
+    }
+    expect(opts.filter((o) => o.keyed)).toHaveLength(1);
+    // The feedback: the vector parts differ by 2 v1 × v2 = (0, 0, 1).
+    expect(md).toContain('differ by $2\\,\\mathbf{v}_1 \\times \\mathbf{v}_2 = (0, 0, 1)$');
+    [0, 0, 1].forEach((v, i) => expect(q12[i] - q21[i]).toBeCloseTo(v, 12));
     // The question must come before the figure whose readout answers it.
     expect(md.indexOf('$q_1$ is a quarter turn about $x$ and $q_2$ a quarter turn about $y$. Predict')).toBeLessThan(md.indexOf('::: figure product'));
     const q1 = rot(X, 90), q2 = rot(Y, 90);
@@ -65,12 +111,24 @@ describe('quaternions lesson: the product questions', () => {
 });
 
 describe('quaternions lesson: rotating a point', () => {
-  it('A and C are equally long at 45° when p is perpendicular to the axis', () => {
+  it('A and C are equally long at 45° when p is perpendicular to the axis, the one such angle in 0°…90°', () => {
     const q = numeric('The point $\\mathbf p$ is at right angles to the axis, so $B = 0$.');
-    // |A| = |cos θ||p|, |C| = sin θ |n × p| = sin θ |p|: scan for the first crossing.
-    let found = NaN;
-    for (let d = 0; d <= 180; d += 0.01) if (Math.abs(Math.cos(d * DEG)) <= Math.sin(d * DEG)) { found = d; break; }
-    within(found, q);
+    expect(md).toContain('For which rotation angle between $0°$ and $90°$ are the');
+    // The core's terms for p ⊥ n (p = x, n = z): |A| = |cos θ||p|, |C| = sin θ |p|.
+    const A = new Float64Array(3), B = new Float64Array(3), C = new Float64Array(3);
+    const f = (d: number) => {
+      rotationTerms(A, B, C, rot(Z, d), X);
+      return Math.hypot(A[0], A[1], A[2]) - Math.hypot(C[0], C[1], C[2]);
+    };
+    // Every sign change of |A| − |C| in the asked range: exactly one, at the key (a range up to 180° would have two).
+    const crossings = (to: number) => {
+      const found: number[] = [];
+      for (let d = 0; d < to; d += 0.01) if (Math.sign(f(d)) !== Math.sign(f(d + 0.01))) found.push(d);
+      return found;
+    };
+    expect(crossings(90)).toHaveLength(1);
+    within(crossings(90)[0], q);
+    expect(crossings(180)).toHaveLength(2);
   });
 
   it('the half angle: q i = c i + c j (45°), q k has the scalar part −0.707, the sandwich gives j and k', () => {
@@ -89,11 +147,24 @@ describe('quaternions lesson: rotating a point', () => {
     expectQuat(sandwich(q4(), rot(Z, 120), Z), [0, 0, 1, 0]);
   });
 
-  it('the wrong form at θ = 0 is the half turn about n', () => {
-    expect(keyed('Someone uses the slides\' wrong form')).toEqual(['It is already turned by half a turn about $\\mathbf{n}$']);
+  it('the wrong form animated from 0° to 180°: the rotation by 180° − θ, from a half turn back to rest', () => {
+    expect(keyed('Someone uses the slides\' wrong form')).toEqual([
+      'It starts half-turned and turns backwards, reaching the rest pose at $\\theta = 180°$',
+    ]);
+    expect(md).toContain('and animates $\\theta$ from $0°$ to $180°$.\nWhat does the object do?');
     const n = [0, 0.6, 0.8];
-    const wrong = [Math.cos(0) * n[0], Math.cos(0) * n[1], Math.cos(0) * n[2], Math.sin(0)];
-    expect(angleBetween(wrong, fromAxisAngle(q4(), n, Math.PI))).toBeLessThan(1e-12);
+    const wrong = (deg: number) => {
+      const h = (deg * DEG) / 2;
+      return [Math.cos(h) * n[0], Math.cos(h) * n[1], Math.cos(h) * n[2], Math.sin(h)];
+    };
+    for (const deg of [0, 30, 90, 150, 180]) {
+      // Exactly the components of the turn by 180° − θ about n (not only the same rotation).
+      expectQuat(wrong(deg), Array.from(rot(n, 180 - deg)));
+    }
+    expect(angleBetween(wrong(0), rot(n, 180))).toBeLessThan(1e-12);
+    expect(angleBetween(wrong(180), [0, 0, 0, 1])).toBeLessThan(1e-12);
+    // Backwards: a little past 0 it has turned by −θ from where it started.
+    expect(angleBetween(wrong(10), multiply(q4(), rot(n, -10), wrong(0)))).toBeLessThan(1e-12);
   });
 });
 
@@ -117,12 +188,23 @@ describe('quaternions lesson: axis and angle', () => {
 });
 
 describe('quaternions lesson: composition and conversion', () => {
-  it('a first, then b (world axes) is b a', () => {
-    expect(keyed('A character must first turn by $a$ and then by $b$')).toEqual(['The product $b\\,a$']);
-    const a = rot(X, 90), b = rot(Y, 90), p = [0.2, 0.5, -0.9];
-    const step = rotatePoint(new Float64Array(3), b, rotatePoint(new Float64Array(3), a, p));
+  it('a about a world axis, then b about the axis a has moved, is a b (not b a)', () => {
+    expect(keyed('A character first turns by $a$ about a world axis, then by $b$ about its own axis')).toEqual(['The product $a\\,b$']);
+    const bAxis = [0.3, 0.9, -0.2], bDeg = 70;
+    const a = rot([1, 0.2, 0.4], 80), b = rot(bAxis, bDeg), p = [0.2, 0.5, -0.9];
+    // The moved axis: b's axis turned by a. Turning about it in the world, after a:
+    const moved = rotatePoint(new Float64Array(3), a, bAxis);
+    const done = multiply(q4(), rot(Array.from(moved), bDeg), a);
+    expect(angleBetween(done, multiply(q4(), a, b))).toBeLessThan(1e-12);
+    // The explanation's identity: the turn about the moved axis is a b a⁻¹.
+    expect(angleBetween(rot(Array.from(moved), bDeg), multiply(q4(), multiply(q4(), a, b), inverse(q4(), a)))).toBeLessThan(1e-12);
+    // The distractor b a is b about its world axis after a: another pose here.
+    expect(angleBetween(done, multiply(q4(), b, a)) / DEG).toBeGreaterThan(1);
+    const world = rotatePoint(new Float64Array(3), b, rotatePoint(new Float64Array(3), a, p));
     const once = rotatePoint(new Float64Array(3), multiply(q4(), b, a), p);
-    for (let i = 0; i < 3; i++) expect(once[i]).toBeCloseTo(step[i], 12);
+    for (let i = 0; i < 3; i++) expect(once[i]).toBeCloseTo(world[i], 12);
+    // The third option's feedback: perpendicular half-turns are the exception where the orders agree as rotations.
+    expect(angleBetween(multiply(q4(), rot(X, 180), rot(Y, 180)), multiply(q4(), rot(Y, 180), rot(X, 180)))).toBeLessThan(1e-12);
   });
 
   it('the half turn about y has the candidate 4y² = 4, the others 0; the question comes before the figure', () => {
@@ -136,16 +218,74 @@ describe('quaternions lesson: composition and conversion', () => {
     for (const i of [0, 2, 3]) expect(cand[i]).toBeCloseTo(0, 12);
   });
 
-  it('the slides’ fallback works for the x axis only among x, z and (0, 1, 1)/√2', () => {
-    expect(keyed('For a half-turn about which axis does the slides\' fallback')).toEqual(['The $x$ axis']);
-    const ok = (axis: number[]) => {
-      const q = rot(axis, 180);
-      const r = fromMat3Slides(q4(), toMat3(new Float64Array(9), q));
-      return r.every(Number.isFinite) && angleBetween(r, q) < 1e-9;
+  it('the slides’ fallback works for (1, 1, 0)/√2, not for z (0/0) nor the tipped y axis (finite, |q| ≈ 0.95)', () => {
+    expect(keyed('For a half-turn about which axis does the slides\' fallback')).toEqual(['$(1, 1, 0)/\\sqrt2$']);
+    const slides = (axis: readonly number[]) => {
+      const q = rot(Array.from(axis), 180);
+      return { q, r: fromMat3Slides(q4(), toMat3(new Float64Array(9), q)) };
     };
-    expect(ok(X)).toBe(true);
-    expect(ok(Z)).toBe(false);
-    expect(ok([0, Math.SQRT1_2, Math.SQRT1_2])).toBe(false);
+    const unit = (r: ArrayLike<number>) => Math.abs(norm(r) - 1) < 1e-9;
+    // (1, 1, 0)/√2: x = 1/√2, so the divisor 4x is 2√2.
+    const d = slides(AXES.xy);
+    expect(d.r.every(Number.isFinite) && unit(d.r) && angleBetween(d.r, d.q) < 1e-9).toBe(true);
+    expect(4 * d.q[0]).toBeCloseTo(2 * Math.SQRT2, 12);
+    expect(md).toContain('$x = 1/\\sqrt2$, and the divisions are by $2\\sqrt2$');
+    // z: x = 0 exactly, 0/0.
+    const z = slides(AXES.z);
+    expect(z.q[0]).toBe(0);
+    expect(z.r.some(Number.isNaN)).toBe(true);
+    // y tipped 1e-8 rad towards x (the figure's ytip): finite, but |q| ≈ 0.95.
+    const t = slides(AXES.ytip);
+    expect(t.q[0]).toBeGreaterThan(0);
+    expect(t.r.every(Number.isFinite)).toBe(true);
+    expect(norm(t.r)).toBeCloseTo(0.95, 2);
+    expect(md).toContain('the result is finite with $|q| \\approx 0.95$');
+    // The caption's cases stay out of the question's options: x and (0, 1, 1)/√2.
+    const opts = options('For a half-turn about which axis does the slides\' fallback').map((o) => o.text);
+    expect(opts).not.toContain('The $x$ axis');
+    expect(opts.some((o) => o.includes('(0, 1, 1)'))).toBe(false);
+    // Shepperd's divisor is four times the largest component, at least 2.
+    expect(md).toContain('divides by four times the largest of the four components, which is at least 2');
+  });
+
+  it('the convert readout: Shepperd takes the root of the largest candidate and divides by 4 × that component', () => {
+    const fig = lesson.figures.convert;
+    const readout = (over: Record<string, unknown>) => {
+      const r = fig.readouts!({ ...defaults(lesson.params), ...over });
+      return r.find((x) => x.label === 'Shepperd’s largest candidate')!.value;
+    };
+    expect(readout({ convAxis: 'y', convAngle: 180 })).toBe('4y² = 4.000, so it divides by 4y = 4.000');
+    // 90° about x: the candidate 4s² = 2, the divisor 4s = 2√2 ≈ 2.828, not 2.
+    expect(readout({ convAxis: 'x', convAngle: 90 })).toBe('4s² = 2.000, so it divides by 4s = 2.828');
+    const q = rot(X, 90);
+    const cand = q4();
+    const k = shepperdCandidates(cand, toMat3(new Float64Array(9), q));
+    expect(k).toBe(3);
+    expect(4 * q[3]).toBeCloseTo(2 * Math.sqrt(cand[3]), 12);
+  });
+
+  it('the product caption: q1⁻¹ is the conjugate only at |q1| = 1, otherwise also divided by |q1|²', () => {
+    expect(md).toContain('it is $q_1$ with its vector part negated (the conjugate) only when $|q_1| = 1$');
+    for (const len of [1, 2, 0.5]) {
+      const q = scale(q4(), rot([1, 1, 1], 70), len);
+      const inv = inverse(q4(), q), conj = conjugate(q4(), q);
+      for (let i = 0; i < 4; i++) expect(inv[i]).toBeCloseTo(conj[i] / (len * len), 12);
+      expect(sameComponents(inv, conj)).toBe(len === 1);
+    }
+  });
+
+  it('the rotate caption: one side leaves a scalar part unless p is perpendicular to the axis', () => {
+    expect(md).toContain('leaves a scalar part (unless $\\mathbf{p}$ is perpendicular to\nthe axis)');
+    const q = rot([0.6, 0, 0.8], 70);
+    expect(Math.abs(multiply(q4(), q, pureQuat(q4(), [1, 2, 3]))[3])).toBeGreaterThan(0.1);
+    expect(multiply(q4(), q, pureQuat(q4(), [0.8, 5, -0.6]))[3]).toBeCloseTo(0, 12);
+  });
+
+  it('A = cos θ p reverses p between a quarter turn and three quarters', () => {
+    expect(md).toContain('reverses it between a quarter turn and three quarters');
+    for (const [deg, reversed] of [[80, false], [100, true], [260, true], [280, false]] as const) {
+      expect(Math.cos(deg * DEG) < 0, `${deg}°`).toBe(reversed);
+    }
   });
 
   it('the cost counts: rotatePoint 15 multiplications + 3 doublings, multiply 16, toMat3 9 + 3 doublings', () => {

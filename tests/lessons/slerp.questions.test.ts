@@ -67,14 +67,45 @@ describe('slerp lesson: the chord picture of nlerp’s pace', () => {
     expect(angularSpeed('nlerp', id, q1, 0.5) / DEG).toBeCloseTo(132.3, 1);
   });
 
-  it('nlerp turns fastest in the middle; keys 20° apart stay within about half a percent of slerp', () => {
-    expect(keyed('Where along the motion does an nlerp-driven object turn fastest?')).toEqual(['In the middle']);
+  it('keys 20° apart: nlerp is 0.51 % slower than slerp at the ends, and within 0.6 % everywhere', () => {
+    const q = numeric('Keys $20°$ apart ($\\omega = 10°$ in 4D).');
     const q1 = rot(Z, 20);
     const slerpSpeed = angularSpeed('slerp', id, q1, 0.5);
+    within(100 * (1 - angularSpeed('nlerp', id, q1, 0) / slerpSpeed), q);
+    expect(Math.sin(10 * DEG) / (10 * DEG)).toBeCloseTo(0.99493, 5);
     for (const t of [0, 0.1, 0.25, 0.5, 0.75, 1]) {
       expect(Math.abs(angularSpeed('nlerp', id, q1, t) / slerpSpeed - 1)).toBeLessThan(0.006);
       expect(angularSpeed('nlerp', id, q1, t)).toBeLessThanOrEqual(angularSpeed('nlerp', id, q1, 0.5) + 1e-15);
     }
+  });
+
+  it('near the threshold the textbook formula is still correct to round-off (the fallback is a margin against 0/0)', () => {
+    const w = Math.acos(1 - SLERP_NLERP_THRESHOLD);
+    let worst = 0;
+    for (let k = 0; k < 50; k++) {
+      const q0 = fromAxisAngle(new Float64Array(4), [Math.sin(k), Math.cos(2 * k), 1], 0.3 * k);
+      const r = fromAxisAngle(new Float64Array(4), [1, Math.sin(3 * k), Math.cos(k)], 2 * w);
+      const q1 = new Float64Array(4);
+      q1[0] = r[3] * q0[0] + q0[3] * r[0] + r[1] * q0[2] - r[2] * q0[1];
+      q1[1] = r[3] * q0[1] + q0[3] * r[1] + r[2] * q0[0] - r[0] * q0[2];
+      q1[2] = r[3] * q0[2] + q0[3] * r[2] + r[0] * q0[1] - r[1] * q0[0];
+      q1[3] = r[3] * q0[3] - r[0] * q0[0] - r[1] * q0[1] - r[2] * q0[2];
+      const d = q0[0] * q1[0] + q0[1] * q1[1] + q0[2] * q1[2] + q0[3] * q1[3];
+      const om = Math.acos(d);
+      for (const t of [0.1, 0.5, 0.9]) {
+        const a = Math.sin((1 - t) * om) / Math.sin(om), b = Math.sin(t * om) / Math.sin(om);
+        // Reference: the rotation r raised to t, applied to q0 (no division by a small number).
+        const rt = fromAxisAngle(new Float64Array(4), [1, Math.sin(3 * k), Math.cos(k)], 2 * w * t);
+        const ref = [
+          rt[3] * q0[0] + q0[3] * rt[0] + rt[1] * q0[2] - rt[2] * q0[1],
+          rt[3] * q0[1] + q0[3] * rt[1] + rt[2] * q0[0] - rt[0] * q0[2],
+          rt[3] * q0[2] + q0[3] * rt[2] + rt[0] * q0[1] - rt[1] * q0[0],
+          rt[3] * q0[3] - rt[0] * q0[0] - rt[1] * q0[1] - rt[2] * q0[2],
+        ];
+        for (let i = 0; i < 4; i++) worst = Math.max(worst, Math.abs(a * q0[i] + b * q1[i] - ref[i]));
+      }
+    }
+    expect(worst).toBeLessThan(1e-13);
   });
 });
 
