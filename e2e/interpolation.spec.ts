@@ -11,6 +11,8 @@ const LESSON = 'lessons/interpolation/';
 
 /** The min and max speed the arc-length plot's text alternative reports. */
 async function speedRange(page: import('@playwright/test').Page): Promise<[number, number]> {
+  // Plots are made when their figure mounts.
+  await reveal(page, 'arclength');
   const text = await page.locator('[data-plot="arc-speed"] .plot-summary').textContent();
   const nums = (text ?? '').match(/-?\d+\.\d+/g)?.map(Number) ?? [];
   expect(nums.length, `plot summary "${text}"`).toBeGreaterThanOrEqual(2);
@@ -18,13 +20,14 @@ async function speedRange(page: import('@playwright/test').Page): Promise<[numbe
 }
 
 test('speed is flat only when moving by arc length', async ({ page }) => {
-  await openLesson(page, `${LESSON}?samples=200`);
+  await openLesson(page, `${LESSON}?samples=200`, { reveal: false });
   const [lo, hi] = await speedRange(page);
   expect((hi - lo) / hi).toBeGreaterThan(0.3);
   await page.evaluate(() => window.__lesson!.setParam('constantSpeed', true));
   const [lo2, hi2] = await speedRange(page);
   expect((hi2 - lo2) / hi2).toBeLessThan(0.05);
   // The piecewise figure, on the same page load: turned handles break the C¹ joins.
+  await reveal(page, 'piecewise');
   const joins = page.locator('#figure-piecewise .readout dd').nth(1);
   await expect(joins).toHaveText('C¹');
   await page.evaluate(() => window.__lesson!.setParam('kink', 30));
@@ -47,7 +50,7 @@ test('coincident key times are a jump, not an error', async ({ page, guard }) =>
 });
 
 test('the degree shows only the attractors it uses', async ({ page }) => {
-  await openLesson(page, `${LESSON}?degree=2`);
+  await openLesson(page, `${LESSON}?degree=2`, { reveal: false });
   const rows = page.locator('#figure-bezier .points-row');
   await expect(rows).toHaveCount(7);
   await expect(page.locator('#figure-bezier .points-row:visible')).toHaveCount(3);
@@ -56,7 +59,7 @@ test('the degree shows only the attractors it uses', async ({ page }) => {
 });
 
 test('interpolating the endpoint shrinks the arm; the angle does not', async ({ page }) => {
-  await openLesson(page, `${LESSON}?armFrom=0&armTo=180&t=0.5`);
+  await openLesson(page, `${LESSON}?armFrom=0&armTo=180&t=0.5`, { reveal: false });
   const length = page.locator('#figure-arm .readout dd');
   await expect(length).toHaveText('0.00');
   await expect(page.locator('#figure-arm .readout')).toHaveClass(/emphasis/);
@@ -65,7 +68,7 @@ test('interpolating the endpoint shrinks the arm; the angle does not', async ({ 
 });
 
 test('a keyframe dragged on the canvas moves, and the URL keeps it', async ({ page }) => {
-  await openLesson(page, LESSON);
+  await openLesson(page, LESSON, { reveal: false });
   await reveal(page, 'keyframes');
   const before = (await params(page)).keys as number[][];
   const canvas = page.locator('#figure-keyframes .figure-stage canvas');

@@ -16,9 +16,12 @@ import {
   armEndpointLerp,
   armLength,
   controlPoints,
+  JOIN_READOUT,
+  joinKind,
   keyArrays,
   MAX_DEGREE,
   Piecewise,
+  speedOf,
   trueLength,
 } from './model';
 import { createArmScene } from './scene-arm';
@@ -117,24 +120,14 @@ function keyframePlots(p: P) {
   return { x, y };
 }
 
-/** Speed by central differences of sampled positions: honest about what the figure moves. */
-function speedOf(px: Float64Array, py: Float64Array): Float64Array {
-  const n = px.length;
-  const h = 1 / (n - 1);
-  const v = new Float64Array(n);
-  for (let i = 0; i < n; i++) {
-    const a = Math.max(0, i - 1);
-    const b = Math.min(n - 1, i + 1);
-    v[i] = Math.hypot(px[b] - px[a], py[b] - py[a]) / ((b - a) * h);
-  }
-  return v;
-}
-
-/** What the inner joins are: a kink breaks C¹, unless zero tangents stop the motion at every key. */
-function joinsOf(p: P): string {
-  if (p.tangents === 'zero') return 'C¹ (stops)';
-  return p.kink === 0 ? 'C¹' : 'C⁰';
-}
+/** The velocity plot's text alternative, by what the joins are (the same test as the readout). */
+const VELOCITY_SUMMARY = {
+  none: 'With two keys there is one segment and no join; the velocity changes smoothly along it.',
+  stops: 'The velocity falls to zero at every key, where the motion stops, so it is continuous even across a corner of the path.',
+  jumps: 'This timing curve stops the motion at one end of each segment only, so the velocity jumps at the inner keys.',
+  C0: 'With turned handles the velocity jumps at every inner key: the joins are C⁰ only.',
+  C1: 'The velocity is continuous across every key: the joins are C¹.',
+} as const;
 
 /** The piecewise figure's path sampled at the plot's times. */
 function piecewisePath(p: P) {
@@ -204,7 +197,7 @@ export default defineLesson({
             return { x: uAxis, y: [x, y] };
           },
           cursor: (p) => p.t,
-          summary: (p) => `Each coordinate is a straight line between keys, with a kink at each of the ${p.keys.length} key times.`,
+          summary: () => 'Each coordinate is a straight line between keys, with a kink at the inner key times (where the slopes differ).',
         },
         {
           id: 'keyframe-speed',
@@ -217,7 +210,7 @@ export default defineLesson({
             return { x: uAxis, y: [speedOf(x, y)] };
           },
           cursor: (p) => p.t,
-          summary: () => 'The speed is constant within a segment and jumps at every key: linear interpolation is not smooth.',
+          summary: () => 'The speed is constant within a segment, and in general it jumps at each inner key: linear interpolation is not smooth.',
         },
       ],
       readouts: (p) => {
@@ -234,7 +227,7 @@ export default defineLesson({
     piecewise: {
       title: 'A piecewise curve through the keyframes, and its timing',
       description:
-        'The keyframes joined by cubic Bézier segments. At each key, purple handles show the tangent: collinear handles give a smooth (C¹) join, turned handles a corner (C⁰). A dot moves along the curve as time runs; beside it, the timing curve maps the fraction of the current segment’s time to the fraction of its progress.',
+        'The keyframes joined by cubic Bézier segments. At each key, purple handles show the tangent: collinear handles at distances in proportion to the segment durations give a C¹ join (which these tangents always produce), turned handles a corner (C⁰). A dot moves along the curve as time runs; beside it, the timing curve maps the fraction of the current segment’s time to the fraction of its progress.',
       // The keys are edited in the keyframes figure (one editor per list on the page).
       controls: ['t', 'kink', 'tangents', 'ease'],
       scene: createPiecewiseScene,
@@ -253,22 +246,16 @@ export default defineLesson({
             return { x: uAxis, y: [rateOf(x), rateOf(y)] };
           },
           cursor: (p) => p.t,
-          summary: (p) =>
-            p.ease === 'easeInOut' || p.tangents === 'zero'
-              ? 'The velocity falls to zero at every key, where the motion stops, so it is continuous even across a corner of the path.'
-              : p.ease !== 'linear'
-                ? 'This timing curve stops the motion at one end of each segment only, so the velocity jumps at the inner keys.'
-                : p.kink !== 0
-                ? 'With turned handles the velocity jumps at every inner key: the joins are C⁰ only.'
-                : 'The velocity is continuous across every key: the joins are C¹.',
+          summary: (p) => VELOCITY_SUMMARY[joinKind(p)],
         },
       ],
       readouts: (p) => {
         const pw = new Piecewise(6).update(p);
         const out = pw.at(new Float64Array(2), p.t);
+        const kind = joinKind(p);
         return [
           { label: 'position at t', value: formatTuple(out) },
-          { label: 'path joins', value: joinsOf(p), emphasis: joinsOf(p) === 'C⁰' },
+          { label: 'path joins', value: JOIN_READOUT[kind], emphasis: kind === 'C0' || kind === 'jumps' },
         ];
       },
     },
@@ -366,7 +353,7 @@ export default defineLesson({
           summary: (p, d) => {
             const L = d.y[1][0];
             const at = curveLength(arcLengthTable(controlPoints(p, new Float64Array(2 * (MAX_DEGREE + 1))), 2, p.samples));
-            return `The chord sum grows towards the true length ${fmt(L, 3)}; with ${Math.round(p.samples)} chords it is ${fmt((100 * (L - at)) / L, 2)} % short.`;
+            return `The chord sum approaches the true length ${fmt(L, 3)}; with ${Math.round(p.samples)} chords it is ${fmt((100 * (L - at)) / L, 2)} % short.`;
           },
         },
       ],

@@ -87,6 +87,23 @@ export function sampleCurve(out: Float64Array, points: ArrayLike<number>, count:
   return out;
 }
 
+/**
+ * Speed of a path sampled at equal steps of time over [0, 1], by central
+ * differences (one-sided at the ends): what the speed plots show, honest about
+ * what the figure moves.
+ */
+export function speedOf(px: Float64Array, py: Float64Array): Float64Array {
+  const n = px.length;
+  const h = 1 / (n - 1);
+  const v = new Float64Array(n);
+  for (let i = 0; i < n; i++) {
+    const a = Math.max(0, i - 1);
+    const b = Math.min(n - 1, i + 1);
+    v[i] = Math.hypot(px[b] - px[a], py[b] - py[a]) / ((b - a) * h);
+  }
+  return v;
+}
+
 // Choosing the animation variable: an arm rotating about the origin
 
 /**
@@ -170,6 +187,44 @@ export function easeOf(name: string): readonly [number, number, number, number] 
 }
 
 export type PiecewiseParams = Pick<Params, 'keys' | 'tangents' | 'kink' | 'ease'>;
+
+/**
+ * What the motion does at the inner keys of the piecewise figure. The timing
+ * curve counts as much as the handles: the velocity at a key is the tangent
+ * times the timing curve's slope at that end of the segment.
+ * - `none`: two keys, one segment, no join;
+ * - `stops`: zero tangents, or ease in and out (slope 0 at both ends): the
+ *   velocity is 0 on both sides, continuous even across a corner;
+ * - `jumps`: ease in or ease out, slope 0 at one end of a segment only;
+ * - `C1`: linear timing and collinear handles (one tangent per key);
+ * - `C0`: linear timing and turned handles.
+ */
+export type JoinKind = 'none' | 'stops' | 'jumps' | 'C1' | 'C0';
+
+export function joinKind(p: PiecewiseParams): JoinKind {
+  if (p.keys.length < 3) return 'none';
+  if (p.tangents === 'zero' || p.ease === 'easeInOut') return 'stops';
+  if (p.ease === 'easeIn' || p.ease === 'easeOut') return 'jumps';
+  return p.kink === 0 ? 'C1' : 'C0';
+}
+
+/** The "path joins" readout, by kind. */
+export const JOIN_READOUT: Readonly<Record<JoinKind, string>> = {
+  none: 'none (one segment)',
+  stops: 'C¹ (stops at keys)',
+  jumps: 'C⁰ (velocity jumps)',
+  C1: 'C¹',
+  C0: 'C⁰',
+};
+
+/** The scene's title label, by kind (constant strings: nothing made per frame). */
+export const JOIN_TITLE: Readonly<Record<JoinKind, string>> = {
+  none: 'joins: none (one segment)',
+  stops: 'joins: C¹ (stops at keys)',
+  jumps: 'joins: C⁰ (velocity jumps)',
+  C1: 'joins: C¹ (handles collinear)',
+  C0: 'joins: C⁰ (handles turned)',
+};
 
 /**
  * Keys, incoming and outgoing tangents of the piecewise figure, in buffers

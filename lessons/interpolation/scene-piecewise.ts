@@ -12,7 +12,7 @@ import type { SceneContext } from '../../src/render/stage';
 import { palette } from '../../src/render/theme';
 import { formatNumber } from '../../src/ui/format';
 import type { Params } from './lesson';
-import { easeOf, Piecewise } from './model';
+import { easeOf, JOIN_TITLE, joinKind, Piecewise } from './model';
 
 type P = Pick<Params, 't' | 'keys' | 'tangents' | 'kink' | 'ease'>;
 
@@ -150,8 +150,8 @@ export function createPiecewiseScene(ctx: SceneContext<P>) {
         easeDot.count = 1;
 
         for (let k = 0; k < n; k++) labels.at(space, `key ${k + 1}`, pw.values[2 * k], pw.values[2 * k + 1], 0, 10, -22);
-        const joins = p.tangents === 'zero' ? 'joins: zero velocity at each key' : p.kink === 0 ? 'joins: C¹ (handles collinear)' : 'joins: C⁰ only (handles kinked)';
-        labels.add(joins, space.x + 8, space.y + 8, 'title');
+        // The timing curve counts too: ease in (or out) alone makes the velocity jump at every inner key.
+        labels.add(JOIN_TITLE[joinKind(p)], space.x + 8, space.y + 8, 'title');
         labels.add('purple: Bézier handles', space.x + 8, space.y + 26, 'muted');
         labels.add(`timing of segment ${n > 1 ? i + 1 : 1}`, graph.x + 6, graph.y + 6, 'title');
         labels.add('progress against time', graph.x + 6, graph.y + 24, 'muted');

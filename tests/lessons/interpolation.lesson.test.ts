@@ -4,8 +4,8 @@
  */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import lesson from '../../lessons/interpolation/lesson';
-import { armEndpointLerp, armLength, controlPoints, easeOf } from '../../lessons/interpolation/model';
+import lesson, { type Params } from '../../lessons/interpolation/lesson';
+import { armAngleLerp, armEndpointLerp, armLength, controlPoints, easeOf, JOIN_READOUT, joinKind, speedOf } from '../../lessons/interpolation/model';
 import { DEG } from '../../src/core/angles';
 import { catmullRomTangents, cubicBezierTiming, sampleHermite, segmentHandles } from '../../src/core/curves';
 import { arcLengthTable, bezier, curveLength, sampleLinear, speedAt, tAtArcLength } from '../../src/core/interpolation';
@@ -46,6 +46,16 @@ function exactLength(pts: ArrayLike<number>, a: number, b: number, n = 400): num
 const defaults = { degree: lesson.params.degree.default, ctrl: lesson.params.ctrl.default.map((r) => [...r]) };
 const CURVE = Float64Array.from(controlPoints(defaults, new Float64Array(14)));
 
+/** Every parameter at its default, as the page starts. */
+const DEFAULTS = Object.fromEntries(Object.entries(lesson.params).map(([k, v]) => [k, v.default])) as unknown as Params;
+
+/** A plot of a figure, by id: its data and summary are what the page shows. */
+function plot(figure: keyof typeof lesson.figures, id: string) {
+  const found = lesson.figures[figure].plots?.find((q) => q.id === id);
+  expect(found, `plot ${id}`).toBeDefined();
+  return found!;
+}
+
 describe('interpolation lesson: keyed answers', () => {
   it('keyframe speeds: 5 on the first segment, 1.25 on the second', () => {
     expect(keyed('Which segment does the dot cross faster')).toBe('From time 0 to 0.2');
@@ -58,7 +68,9 @@ describe('interpolation lesson: keyed answers', () => {
     const [answer, tol] = numericKey('swings from 0° to 90°');
     const len = armLength(armEndpointLerp([0, 0], 0, 90 * DEG, 1, 0.5));
     expect(Math.abs(len - answer)).toBeLessThanOrEqual(tol);
-    for (const d of [30, 90, 140, 180]) expect(armLength(armEndpointLerp([0, 0], 0.3, 0.3 + d * DEG, 1, 0.5))).toBeCloseTo(Math.cos((d * DEG) / 2), 12);
+    expect(md).toContain('leaves $|\\cos(\\Delta/2)|$ of the arm halfway');
+    for (const d of [30, 90, 140, 180, 270, 300]) expect(armLength(armEndpointLerp([0, 0], 0.3, 0.3 + d * DEG, 1, 0.5))).toBeCloseTo(Math.abs(Math.cos((d * DEG) / 2)), 12);
+    expect(armLength(armEndpointLerp([0, 0], 0, 270 * DEG, 1, 0.5))).toBeCloseTo(0.71, 2);
     // The figure's default (20° → 160°) does not show this case.
     expect([lesson.params.armFrom.default, lesson.params.armTo.default]).not.toEqual([0, 90]);
   });
@@ -144,6 +156,69 @@ describe('interpolation lesson: keyed answers', () => {
     const a = curveLength(arcLengthTable(CURVE, 2, 12)), b = curveLength(arcLengthTable(CURVE, 2, 24));
     expect(a).toBeLessThan(b);
     expect(b).toBeLessThan(L);
+    // Doubling splits every chord in two (the parameters k/m stay in the table), so it can only raise the sum.
+    for (let k = 1; k <= 40; k++) {
+      const [one, two] = [curveLength(arcLengthTable(CURVE, 2, k)), curveLength(arcLengthTable(CURVE, 2, 2 * k))];
+      expect(two).toBeGreaterThanOrEqual(one);
+      expect(two).toBeLessThanOrEqual(L + 1e-12);
+    }
+    expect(plot('arclength', 'arc-chords').summary!(DEFAULTS, plot('arclength', 'arc-chords').data(DEFAULTS))).toContain('approaches the true length');
+  });
+});
+
+describe('interpolation lesson: claims in the prose and captions', () => {
+  it('the arm shrinks most at a half-turn, and less again beyond it (the swing reaches 360°)', () => {
+    expect(md).toContain('past it the chord gets shorter\nagain and the arm shrinks less');
+    expect([lesson.params.armFrom.min, lesson.params.armTo.max]).toEqual([-180, 180]);
+    const shortest = (swing: number) =>
+      Math.min(...Array.from(plot('arm', 'arm-length').data({ ...DEFAULTS, armFrom: -swing / 2, armTo: swing / 2 }).y[0]));
+    expect(shortest(180)).toBeLessThan(1e-12);
+    expect(shortest(270)).toBeCloseTo(Math.SQRT1_2, 12);
+    expect(shortest(360)).toBeCloseTo(1, 12);
+    for (let d = 10; d <= 360; d += 10) {
+      expect(shortest(d)).toBeCloseTo(Math.abs(Math.cos((d * DEG) / 2)), 12);
+      if (d <= 180) expect(shortest(d)).toBeLessThan(shortest(d - 10));
+      else expect(shortest(d)).toBeGreaterThan(shortest(d - 10));
+    }
+  });
+
+  it('170° to −170° lerps the long way round, through 0°; 170° to 190° takes the short turn', () => {
+    expect(md).toContain('from 170° to −170°');
+    const half = (to: number) => armAngleLerp([0, 0], 170 * DEG, to * DEG, 1, 0.5);
+    const long = half(-170), short = half(190);
+    expect(long[0]).toBeCloseTo(1, 12); // halfway at 0°: the tip has swung through the right
+    expect(long[1]).toBeCloseTo(0, 12);
+    expect(short[0]).toBeCloseTo(-1, 12); // halfway at 180°
+    // Both end at the same pose.
+    const [a, b] = [armAngleLerp([0, 0], 0, -170 * DEG, 1, 1), armAngleLerp([0, 0], 0, 190 * DEG, 1, 1)];
+    expect(Math.hypot(a[0] - b[0], a[1] - b[1])).toBeLessThan(1e-12);
+  });
+
+  it('linear keys: the speed jumps at the inner keys in general, not when neighbouring segments share a pace', () => {
+    const v = plot('keyframes', 'keyframe-speed').data(DEFAULTS).y[0];
+    const times = lesson.params.keys.default.map((k) => k[0]);
+    for (const tk of times.slice(1, -1)) {
+      const i = Math.round(tk * 200);
+      expect(Math.abs(v[i + 2] - v[i - 2])).toBeGreaterThan(0.1);
+    }
+    // Keys on a line at times in proportion to the distance: one pace, no jump.
+    const line = { ...DEFAULTS, keys: [[0, -1, 0], [0.25, -0.5, 0], [1, 1, 0]] };
+    const w = Array.from(plot('keyframes', 'keyframe-speed').data(line).y[0]);
+    expect(Math.max(...w) - Math.min(...w)).toBeLessThan(1e-9);
+  });
+
+  it('the piecewise readout and velocity summary follow the timing curve', () => {
+    const readout = (p: Params) => lesson.figures.piecewise.readouts!(p)[1];
+    const summary = (p: Params) => plot('piecewise', 'piecewise-velocity').summary!(p, { x: new Float64Array(0), y: [] });
+    const easeIn = { ...DEFAULTS, ease: 'easeIn' } as Params;
+    expect(readout(easeIn)).toMatchObject({ value: 'C⁰ (velocity jumps)', emphasis: true });
+    expect(summary(easeIn)).toContain('velocity jumps at the inner keys');
+    const turned = { ...DEFAULTS, ease: 'easeInOut', kink: 30 } as Params;
+    expect(readout(turned)).toMatchObject({ value: 'C¹ (stops at keys)', emphasis: false });
+    expect(summary(turned)).toContain('falls to zero');
+    for (const p of [DEFAULTS, { ...DEFAULTS, kink: 30 }, { ...DEFAULTS, tangents: 'zero' } as Params]) {
+      expect(readout(p).value).toBe(JOIN_READOUT[joinKind(p)]);
+    }
   });
 });
 
@@ -175,16 +250,43 @@ describe('interpolation lesson: the arc-length caption', () => {
     expect(((L - curveLength(table)) / L) * 100).toBeCloseTo(0.22, 2);
   });
 
-  it('the ripple is about ±7 % with the chord table and with exact lengths at the same parameters', () => {
-    expect(md).toContain('between about −7 % and +7 % of the mean');
-    const exact = [0];
-    for (let k = 1; k <= m; k++) exact.push(exact[k - 1] + exactLength(CURVE, (k - 1) / m, k / m, 200));
+  /** Exact cumulative lengths at the table's parameters k/m. */
+  const exact = new Float64Array(m + 1);
+  for (let k = 1; k <= m; k++) exact[k] = exact[k - 1] + exactLength(CURVE, (k - 1) / m, k / m, 200);
+
+  /** The speed plot's samples at constant speed, inverting cumulative lengths `s` at k/m: 201 positions, central differences. */
+  function plotted(s: Float64Array): number[] {
+    const n = 201, x = new Float64Array(n), y = new Float64Array(n), out = [0, 0];
+    const tab = { t: Float64Array.from({ length: m + 1 }, (_, k) => k / m), s };
+    for (let i = 0; i < n; i++) {
+      bezier(out, CURVE, 2, tAtArcLength(tab, (i / (n - 1)) * s[m]));
+      x[i] = out[0];
+      y[i] = out[1];
+    }
+    return Array.from(speedOf(x, y));
+  }
+
+  /** Lowest and highest speed in per cent of the mean, rounded as the caption gives them. */
+  function percent(v: number[]): [number, number] {
+    const mean = v.reduce((a, b) => a + b, 0) / v.length;
+    return [Math.round(100 * (Math.min(...v) / mean - 1)), Math.round(100 * (Math.max(...v) / mean - 1))];
+  }
+
+  it('the plotted speed swings between about −6 % and +7 % of the mean, with the chord table and with exact lengths', () => {
+    expect(md).toContain('between about −6 % and +7 % of the mean');
+    // The chord table: the plot's own data at the defaults, constant speed on.
+    const chord = Array.from(plot('arclength', 'arc-speed').data({ ...DEFAULTS, constantSpeed: true }).y[0]);
+    expect(chord).toHaveLength(201);
+    expect(chord).toEqual(plotted(table.s)); // the same computation, so the exact table below is plotted alike
+    expect(percent(chord)).toEqual([-6, 7]);
+    expect(percent(plotted(exact))).toEqual([-6, 7]);
+    // The plot samples the ripple of the inversion (|X'| Δt/Δs inside each interval): within its envelope.
     for (const s of [table.s, exact]) {
       const [lo, hi] = ripple(s);
-      expect(lo).toBeGreaterThan(0.925);
-      expect(lo).toBeLessThan(0.935);
-      expect(hi).toBeGreaterThan(1.065);
-      expect(hi).toBeLessThan(1.075);
+      const v = plotted(s), L2 = v.reduce((a, b) => a + b, 0) / v.length;
+      expect(Math.min(...v) / L2).toBeGreaterThan(lo - 0.005);
+      expect(Math.max(...v) / L2).toBeLessThan(hi + 0.005);
+      expect(hi - lo).toBeLessThan(0.15);
     }
     // With 4× the samples the ripple is far smaller: it is the interval width, not the chords.
     const fine = arcLengthTable(CURVE, 2, 48);

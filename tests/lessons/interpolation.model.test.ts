@@ -15,6 +15,10 @@ import {
   armLength,
   controlPoints,
   easeOf,
+  JOIN_READOUT,
+  JOIN_TITLE,
+  joinKind,
+  type JoinKind,
   keyArrays,
   MAX_DEGREE,
   Piecewise,
@@ -254,6 +258,97 @@ describe('Piecewise (the piecewise-curve figure)', () => {
     const h = pw.handles(new Float64Array(8), 1);
     const [t0, t1] = [base.keys[1][0], base.keys[2][0]];
     for (const s of [0.2, 0.5, 0.9]) expectClose(pw.at(new Float64Array(2), t0 + s * (t1 - t0)), bezier(new Float64Array(2), h, 2, s), 1e-14);
+  });
+});
+
+describe('joinKind (the piecewise figure\'s "path joins" readout and title)', () => {
+  const KEY_SETS = [
+    lesson.params.keys.default.map((r) => [...r]),
+    [[0, -0.8, 0.1], [0.15, -0.3, 0.7], [0.4, 0.2, -0.4], [0.8, 0.5, 0.5], [1, 0.9, -0.2]],
+  ];
+  const H = 1e-6;
+  const a = new Float64Array(2), b = new Float64Array(2);
+
+  /** Velocity just before and just after time tk, by one-sided differences of the figure's own path. */
+  function sides(pw: Piecewise, tk: number): [number[], number[]] {
+    pw.at(a, tk - H);
+    pw.at(b, tk);
+    const before = [(b[0] - a[0]) / H, (b[1] - a[1]) / H];
+    pw.at(a, tk + H);
+    return [before, [(a[0] - b[0]) / H, (a[1] - b[1]) / H]];
+  }
+
+  /** What the path does at its inner keys, measured: the same kinds joinKind names. */
+  function measured(pw: Piecewise): JoinKind {
+    if (pw.count < 3) return 'none';
+    const kinds = new Set<JoinKind>();
+    for (let i = 1; i < pw.count - 1; i++) {
+      const [l, r] = sides(pw, pw.times[i]);
+      const nl = Math.hypot(l[0], l[1]), nr = Math.hypot(r[0], r[1]);
+      const jump = Math.hypot(l[0] - r[0], l[1] - r[1]);
+      if (nl < 1e-3 && nr < 1e-3) kinds.add('stops');
+      else if (jump < 1e-3 * Math.max(nl, nr)) kinds.add('C1');
+      else if (Math.min(nl, nr) < 1e-3) kinds.add('jumps'); // at rest on one side only
+      else if (jump > 0.05 * Math.max(nl, nr)) kinds.add('C0'); // moving on both sides, not alike
+      else kinds.add('none'); // unclear: fails the comparison below
+    }
+    expect(kinds.size, `one kind at every inner key, got ${[...kinds].join(', ')}`).toBe(1);
+    return [...kinds][0];
+  }
+
+  it('names what the velocity does at the inner keys, for every tangent rule, kink and timing curve', () => {
+    const seen = new Set<JoinKind>();
+    for (const keys of KEY_SETS) {
+      for (const tangents of ['catmullRom', 'zero']) {
+        for (const kink of [0, 30, -60]) {
+          for (const ease of ['linear', 'easeInOut', 'easeIn', 'easeOut']) {
+            const p = { keys, tangents, kink, ease };
+            const kind = joinKind(p);
+            expect(measured(new Piecewise(6).update(p)), JSON.stringify({ tangents, kink, ease })).toBe(kind);
+            seen.add(kind);
+          }
+        }
+      }
+    }
+    expect([...seen].sort()).toEqual(['C0', 'C1', 'jumps', 'stops']);
+  });
+
+  it('the cases the timing curve decides: ease in or out jumps even with collinear handles; ease in and out stops even with turned ones', () => {
+    const keys = KEY_SETS[0];
+    expect(joinKind({ keys, tangents: 'catmullRom', kink: 0, ease: 'easeIn' })).toBe('jumps');
+    expect(joinKind({ keys, tangents: 'catmullRom', kink: 0, ease: 'easeOut' })).toBe('jumps');
+    expect(joinKind({ keys, tangents: 'catmullRom', kink: 30, ease: 'easeInOut' })).toBe('stops');
+    expect(JOIN_READOUT.jumps).toBe('C⁰ (velocity jumps)');
+    expect(JOIN_READOUT.stops).toBe('C¹ (stops at keys)');
+    expect(JOIN_TITLE.jumps.startsWith('joins: C⁰')).toBe(true);
+    expect(JOIN_TITLE.stops.startsWith('joins: C¹')).toBe(true);
+  });
+
+  it('with no kink the handles at each inner key are collinear, at distances in proportion to the segment durations', () => {
+    for (const keys of KEY_SETS) {
+      const pw = new Piecewise(6).update({ keys, tangents: 'catmullRom', kink: 0, ease: 'linear' });
+      const seg = new Float64Array(8), seg2 = new Float64Array(8);
+      for (let i = 1; i < pw.count - 1; i++) {
+        pw.handles(seg, i - 1);
+        pw.handles(seg2, i);
+        const k = [pw.values[2 * i], pw.values[2 * i + 1]];
+        const back = [k[0] - seg[4], k[1] - seg[5]], ahead = [seg2[2] - k[0], seg2[3] - k[1]];
+        expect(Math.abs(back[0] * ahead[1] - back[1] * ahead[0])).toBeLessThan(1e-14); // on one line through the key
+        expect(back[0] * ahead[0] + back[1] * ahead[1]).toBeGreaterThan(0); // on opposite sides of it
+        const ratio = Math.hypot(back[0], back[1]) / Math.hypot(ahead[0], ahead[1]);
+        expect(ratio).toBeCloseTo((pw.times[i] - pw.times[i - 1]) / (pw.times[i + 1] - pw.times[i]), 12);
+      }
+    }
+  });
+
+  it('two keys make one segment and no join', () => {
+    const p = { keys: [[0, -0.5, 0], [1, 0.5, 0.2]], tangents: 'catmullRom', kink: 30, ease: 'easeIn' };
+    expect(joinKind(p)).toBe('none');
+    expect(measured(new Piecewise(6).update(p))).toBe('none');
+  });
+
+  it('readout and title agree with each other for every kind', () => {
+    for (const k of Object.keys(JOIN_READOUT) as JoinKind[]) expect(JOIN_TITLE[k]).toContain(JOIN_READOUT[k].split(' ')[0]);
   });
 });
 
