@@ -17,7 +17,9 @@ export default defineConfig({
   testDir: 'e2e',
   testMatch: '**/*.spec.ts',
   fullyParallel: true,
-  workers: 2,
+  // Three on 2 cores: tests also wait (animation frames, the URL throttle), and a third worker fills those
+  // waits (measured: 205 s with 2, 169 s with 3, 177 s with 4 for the whole run).
+  workers: 3,
   // Software GL on a busy machine: one retry on CI for pixel timing, none locally.
   retries: process.env.CI ? 1 : 0,
   // The list as tests run; at the end, the e2e seconds per lesson (the CI budget is per lesson).

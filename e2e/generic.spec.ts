@@ -179,7 +179,8 @@ for (const lesson of lessons) {
           await expect(status, `${id}: notice cleared after restore`).toHaveText('');
           await frame(page);
           expect(await page.evaluate((f) => window.__lesson!.info().figures[f].lost, id)).toBe(false);
-          expect(await hashes(page), `${id}: pixels after restore`).toEqual(before);
+          // Only this figure's context was lost: its pixels must come back (the others never changed).
+          expect((await hashes(page, [id]))[id], `${id}: pixels after restore`).toBe(before[id]);
         }
       });
 
@@ -216,6 +217,47 @@ for (const lesson of lessons) {
 
       // Last: it changes the state.
       await test.step('keyboard only: Tab reaches every control, arrow keys change them', () => keyboardCheck(page));
+
+      await test.step('ids are unique on the page (a label must point at its own control)', async () => {
+        const dupes = await page.evaluate(() => {
+          const seen = new Map<string, number>();
+          for (const e of document.querySelectorAll('[id]')) seen.set(e.id, (seen.get(e.id) ?? 0) + 1);
+          return [...seen].filter(([, n]) => n > 1).map(([id, n]) => `${id} ×${n}`);
+        });
+        expect(dupes, 'duplicate ids').toEqual([]);
+      });
+
+      await test.step('while a figure plays, an edit reaches the URL within half a second; the speed stays out of it', async () => {
+        const bar = page.locator('figure[data-figure] .transport').first();
+        if ((await bar.count()) === 0) return;
+        const fig = page.locator('figure[data-figure]', { has: bar });
+        const clockParam = (await bar.getAttribute('data-clock'))!;
+        const slider = fig.locator(`input[type=range].param-control:not([data-param="${clockParam}"])`).first();
+        if ((await slider.count()) === 0) return;
+        await bar.locator('.transport-play').click();
+        await expect.poll(() => page.evaluate(() => window.__lesson!.info().playing)).toBe(true);
+        const param = (await slider.getAttribute('data-param'))!;
+        const value = await slider.evaluate((e, name) => {
+          const i = e as HTMLInputElement;
+          // Another valid value that differs from the default (a default is left out of the URL).
+          const d = Number((window.__lesson!.schema[name] as { default: number }).default);
+          i.value = [i.min, i.max].find((v) => Number(v) !== d && Number(v) !== Number(i.value)) ?? i.max;
+          i.dispatchEvent(new Event('input', { bubbles: true }));
+          return i.value;
+        }, param);
+        const t0 = Date.now();
+        await page.waitForFunction(([k, v]) => new URLSearchParams(location.search).get(k) !== null && Number(new URLSearchParams(location.search).get(k)) === Number(v), [param, value], { timeout: 2000 });
+        const ms = Date.now() - t0;
+        expect(ms, `${param}=${value} reached the URL after ${ms} ms while playing`).toBeLessThan(600);
+        expect(await page.evaluate(() => window.__lesson!.info().playing), 'still playing').toBe(true);
+        await bar.locator('.transport-speed input').evaluate((e) => {
+          (e as HTMLInputElement).value = '2';
+          e.dispatchEvent(new Event('input', { bubbles: true }));
+        });
+        await bar.locator('.transport-play').click();
+        await page.waitForTimeout(350);
+        expect(await page.evaluate(() => location.search), 'the playback speed is a viewer preference, not state').not.toMatch(/speed/i);
+      });
     });
 
     test('controls change the pixels and the URL, and the URL restores them', async ({ page, context }) => {

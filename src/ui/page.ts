@@ -705,7 +705,8 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     readers: (name) => figures.filter((f) => f.stage && (f.used.size === 0 || f.used.has(name))).map((f) => f.id),
     async frame() {
       await mountedNow();
-      for (const f of figures) f.stage?.renderNow();
+      // What is pending renders now (figures a change reached); the rest did not change.
+      flushRenders();
       await nextFrame();
     },
     snapshot(ids?: string[]) {
