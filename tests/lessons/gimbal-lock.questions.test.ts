@@ -5,6 +5,7 @@
  */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { expectWithin, lessonQuestions } from '../helpers/lesson-md';
 import { DEG } from '../../src/core/angles';
 import { EULER_SEQUENCES, eulerToQuat, gimbalAxes, lockCompensation, quatToEuler, type EulerSequence } from '../../src/core/euler';
 import { angleBetween, conjugate, fromAxisAngle, multiply, rotatePoint, toAxisAngle } from '../../src/core/quaternion';
@@ -22,23 +23,9 @@ import {
   totalTurn,
 } from '../../lessons/gimbal-lock/model';
 
-const md = readFileSync(new URL('../../lessons/gimbal-lock/lesson.md', import.meta.url), 'utf8');
+const { md, numeric, keyed } = lessonQuestions('gimbal-lock');
 
-function numeric(prompt: string): { answer: number; tol: number } {
-  const esc = prompt.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
-  const m = new RegExp(`::: question numeric (-?[\\d.]+) ± ([\\d.]+)[^\\n]*\\n${esc}`).exec(md);
-  expect(m, `the question "${prompt}" in lesson.md`).not.toBeNull();
-  return { answer: Number(m![1]), tol: Number(m![2]) };
-}
-
-function keyed(prompt: string): string[] {
-  const i = md.indexOf(`::: question choice\n${prompt}`);
-  expect(i, `the question "${prompt}" in lesson.md`).toBeGreaterThanOrEqual(0);
-  const block = md.slice(i, md.indexOf('\n:::', i + 20));
-  return [...block.matchAll(/^- \[x\] (.*?) ::/gm)].map((m) => m[1]);
-}
-
-const within = (value: number, q: { answer: number; tol: number }) => expect(Math.abs(value - q.answer)).toBeLessThanOrEqual(q.tol);
+const within = expectWithin;
 const rad = (a: number[]) => Float64Array.from(a, (x) => x * DEG);
 const quat = (anglesDeg: number[], seq: EulerSequence) => eulerToQuat(new Float64Array(4), rad(anglesDeg), seq);
 

@@ -5,6 +5,7 @@
  */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { expectWithin, lessonQuestions } from '../helpers/lesson-md';
 import { DEG } from '../../src/core/angles';
 import {
   angleBetween,
@@ -27,29 +28,7 @@ import { defaults } from '../../src/ui/params';
 import lesson from '../../lessons/quaternions/lesson';
 import { AXES, negate, pureQuat, sameComponents, sandwich } from '../../lessons/quaternions/model';
 
-const md = readFileSync(new URL('../../lessons/quaternions/lesson.md', import.meta.url), 'utf8');
-
-function numeric(prompt: string): { answer: number; tol: number } {
-  const esc = prompt.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
-  const m = new RegExp(`::: question numeric (-?[\\d.]+) ± ([\\d.]+)[^\\n]*\\n${esc}`).exec(md);
-  expect(m, `the question "${prompt}" in lesson.md`).not.toBeNull();
-  return { answer: Number(m![1]), tol: Number(m![2]) };
-}
-
-function keyed(prompt: string): string[] {
-  const i = md.indexOf(`::: question choice\n${prompt}`);
-  expect(i, `the question "${prompt}" in lesson.md`).toBeGreaterThanOrEqual(0);
-  const block = md.slice(i, md.indexOf('\n:::', i + 20));
-  return [...block.matchAll(/^- \[x\] (.*?) ::/gm)].map((m) => m[1]);
-}
-
-/** The options of the choice question starting with `prompt`: the text before "::" and whether it is keyed. */
-function options(prompt: string): { text: string; keyed: boolean }[] {
-  const i = md.indexOf(`::: question choice\n${prompt}`);
-  expect(i, `the question "${prompt}" in lesson.md`).toBeGreaterThanOrEqual(0);
-  const block = md.slice(i, md.indexOf('\n:::', i + 20));
-  return [...block.matchAll(/^- \[( |x)\] (.*?) ::/gm)].map((m) => ({ text: m[2], keyed: m[1] === 'x' }));
-}
+const { md, numeric, keyed, options } = lessonQuestions('quaternions');
 
 /** A quaternion written (s;\ x, y, z) with entries ±\frac12, in the core's [x, y, z, w] order. */
 function halves(tuple: string): number[] {
@@ -58,7 +37,7 @@ function halves(tuple: string): number[] {
   return [v[1], v[2], v[3], v[0]];
 }
 
-const within = (value: number, q: { answer: number; tol: number }) => expect(Math.abs(value - q.answer)).toBeLessThanOrEqual(q.tol);
+const within = expectWithin;
 const X = [1, 0, 0], Y = [0, 1, 0], Z = [0, 0, 1];
 const rot = (axis: number[], deg: number) => fromAxisAngle(new Float64Array(4), axis, deg * DEG);
 const q4 = () => new Float64Array(4);

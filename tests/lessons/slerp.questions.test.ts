@@ -3,37 +3,21 @@
  * answer is read from lesson.md and recomputed here, so a changed formula or
  * a changed sentence fails the test.
  */
-import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { expectWithin, lessonQuestions } from '../helpers/lesson-md';
 import { DEG } from '../../src/core/angles';
 import { fromAxisAngle, identity } from '../../src/core/quaternion';
 import { angleTurned, angularSpeed, interpolate, slerp, SLERP_NLERP_THRESHOLD } from '../../src/core/slerp';
 import { endpoints } from '../../lessons/slerp/model';
 
-const md = readFileSync(new URL('../../lessons/slerp/lesson.md', import.meta.url), 'utf8');
-
-/** The keyed answer and tolerance of the numeric question whose prompt starts with `prompt`. */
-function numeric(prompt: string): { answer: number; tol: number } {
-  const esc = prompt.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
-  const m = new RegExp(`::: question numeric ([\\d.]+) ± ([\\d.]+)[^\\n]*\\n${esc}`).exec(md);
-  expect(m, `the question "${prompt}" in lesson.md`).not.toBeNull();
-  return { answer: Number(m![1]), tol: Number(m![2]) };
-}
-
-/** The keyed options of the choice question whose prompt starts with `prompt`. */
-function keyed(prompt: string): string[] {
-  const i = md.indexOf(`::: question choice\n${prompt}`);
-  expect(i, `the question "${prompt}" in lesson.md`).toBeGreaterThanOrEqual(0);
-  const block = md.slice(i, md.indexOf('\n:::', i + 20));
-  return [...block.matchAll(/^- \[x\] (.*?) ::/gm)].map((m) => m[1]);
-}
+const { md, numeric, keyed } = lessonQuestions('slerp');
 
 const Z = [0, 0, 1];
 const Y = [0, 1, 0];
 const rot = (axis: number[], deg: number) => fromAxisAngle(new Float64Array(4), axis, deg * DEG);
 const id = identity(new Float64Array(4));
 const norm4 = (q: ArrayLike<number>) => Math.hypot(q[0], q[1], q[2], q[3]);
-const within = (value: number, q: { answer: number; tol: number }) => expect(Math.abs(value - q.answer)).toBeLessThanOrEqual(q.tol);
+const within = expectWithin;
 
 /** nlerp's middle-to-end speed ratio for a rotation of `deg` degrees between the keys. */
 function nlerpRatio(deg: number): number {
