@@ -8,7 +8,7 @@ import { DEG } from '../../src/core/angles';
 import { angleBetween, toAxisAngle } from '../../src/core/quaternion';
 import { css } from '../../src/render/theme';
 import { formatAngle, formatTuple } from '../../src/ui/format';
-import { defineLesson } from '../../src/ui/lesson';
+import { defineLesson, plotOverTime } from '../../src/ui/lesson';
 import { angleParam, timeParam } from '../../src/ui/param-builders';
 import type { ParamValues } from '../../src/ui/params';
 import {
@@ -165,10 +165,9 @@ export default defineLesson({
       controls: ['t', 'seq', 'pathSeq', 'from1', 'from2', 'from3', 'to1', 'to2', 'to3', 'fin'],
       scene: createPathsScene,
       plots: [
-        {
+        plotOverTime<Params>({
           id: 'angular-speed',
           title: 'Angular speed against time',
-          x: { label: 'time t' },
           y: { label: 'speed', unit: '°/t' },
           series: [
             { label: 'Euler angles', color: css(EULER_COLOR) },
@@ -178,7 +177,6 @@ export default defineLesson({
             const s = angularSpeeds(p);
             return { x: tAxis, y: [s.euler, s.slerp] };
           },
-          cursor: (p) => p.t,
           summary: (p, d) => {
             const e = Array.from(d.y[0]);
             const sl = Array.from(d.y[1]);
@@ -193,7 +191,7 @@ export default defineLesson({
             const way = eulerAxisIsFixed(sC, sD, iseq) ? 'about one fixed axis, but the long way round' : 'about an axis that wanders';
             return `Interpolating the angles, the object turns at a steady ${lo.toFixed(0)} degrees per unit of time, more than slerp’s constant ${s0}: it goes a longer way, ${way}.`;
           },
-        },
+        }),
       ],
       readouts: (p) => {
         const { seq, iseq } = pathKeys(p);

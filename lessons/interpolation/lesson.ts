@@ -6,7 +6,7 @@ import { arcLengthTable, bezier, curveLength, sampleLinear, tAtArcLength } from 
 import { DEG } from '../../src/core/angles';
 import { css, palette } from '../../src/render/theme';
 import { formatNumber as fmt, formatTuple } from '../../src/ui/format';
-import { defineLesson } from '../../src/ui/lesson';
+import { defineLesson, plotOverTime } from '../../src/ui/lesson';
 import { angleParam, timeParam } from '../../src/ui/param-builders';
 import type { ParamValues } from '../../src/ui/params';
 import {
@@ -183,10 +183,9 @@ export default defineLesson({
       controls: ['t', 'keys'],
       scene: createKeyframeScene,
       plots: [
-        {
+        plotOverTime<Params>({
           id: 'keyframe-position',
           title: 'Position against time',
-          x: { label: 'time t' },
           y: { label: 'coordinate' },
           series: [
             { label: 'x(t)', color: css(palette.blue) },
@@ -196,22 +195,19 @@ export default defineLesson({
             const { x, y } = keyframePlots(p);
             return { x: uAxis, y: [x, y] };
           },
-          cursor: (p) => p.t,
           summary: () => 'Each coordinate is a straight line between keys, with a kink at the inner key times (where the slopes differ).',
-        },
-        {
+        }),
+        plotOverTime<Params>({
           id: 'keyframe-speed',
           title: 'Speed against time',
-          x: { label: 'time t' },
           y: { label: 'speed' },
           series: [{ label: 'speed', color: css(palette.green) }],
           data: (p) => {
             const { x, y } = keyframePlots(p);
             return { x: uAxis, y: [speedOf(x, y)] };
           },
-          cursor: (p) => p.t,
           summary: () => 'The speed is constant within a segment, and in general it jumps at each inner key: linear interpolation is not smooth.',
-        },
+        }),
       ],
       readouts: (p) => {
         const times = new Float64Array(p.keys.length);
@@ -232,10 +228,9 @@ export default defineLesson({
       controls: ['t', 'kink', 'tangents', 'ease'],
       scene: createPiecewiseScene,
       plots: [
-        {
+        plotOverTime<Params>({
           id: 'piecewise-velocity',
           title: 'Velocity against time',
-          x: { label: 'time t' },
           y: { label: 'velocity' },
           series: [
             { label: 'x′(t)', color: css(palette.blue) },
@@ -245,9 +240,8 @@ export default defineLesson({
             const { x, y } = piecewisePath(p);
             return { x: uAxis, y: [rateOf(x), rateOf(y)] };
           },
-          cursor: (p) => p.t,
           summary: (p) => VELOCITY_SUMMARY[joinKind(p)],
-        },
+        }),
       ],
       readouts: (p) => {
         const pw = new Piecewise(6).update(p);
@@ -375,10 +369,9 @@ export default defineLesson({
       controls: ['t', 'armMode', 'armFrom', 'armTo'],
       scene: createArmScene,
       plots: [
-        {
+        plotOverTime<Params>({
           id: 'arm-length',
           title: 'Arm length against time',
-          x: { label: 'time t' },
           y: { label: 'length', unit: 'arm lengths' },
           series: [
             { label: 'endpoint interpolated', color: css(palette.vermillion) },
@@ -394,9 +387,8 @@ export default defineLesson({
             });
             return { x: uAxis, y: [e, g] };
           },
-          cursor: (p) => p.t,
           summary: (_, d) => `Interpolating the endpoint, the arm is as short as ${fmt(Math.min(...Array.from(d.y[0])))} arm lengths; interpolating the angle it stays 1.`,
-        },
+        }),
       ],
       readouts: (p) => {
         const a0 = p.armFrom * DEG, a1 = p.armTo * DEG;

@@ -7,7 +7,7 @@ import { angleTurned, angularSpeed, slerpBranch, slerpOmega, type InterpolationM
 import { css } from '../../src/render/theme';
 import { DEG } from '../../src/core/angles';
 import { formatNumber } from '../../src/ui/format';
-import { defineLesson, type PlotSeries } from '../../src/ui/lesson';
+import { defineLesson, plotOverTime, type PlotSeries } from '../../src/ui/lesson';
 import { angleParam, azimuthParam, elevationParam, timeParam } from '../../src/ui/param-builders';
 import type { ParamValues } from '../../src/ui/params';
 import { BRANCH_TEXT, deg, endpoints, METHOD_COLOR, quatNormAt, START_OPTIONS } from './model';
@@ -88,48 +88,45 @@ export default defineLesson({
       controls: ['t', 'angle', 'axisAz', 'axisEl', 'start', 'shortestPath'],
       scene: createCompareScene,
       plots: [
-        {
+        plotOverTime<Params>({
           id: 'angle-turned',
           title: 'Angle from the start orientation',
-          x: { label: 't' },
+          xLabel: 't',
           y: { label: 'angle', unit: '°' },
           series: plotSeries,
           data: (p) => curves(p, (m, q0, q1, t) => angleTurned(m, q0, q1, t, p.shortestPath) / DEG),
-          cursor: (p) => p.t,
           summary: (p) => {
             const { q0, q1 } = keys(p);
             const total = 2 * slerpOmega(q0, q1, p.shortestPath);
             const folds = total > Math.PI + 1e-9 ? ' Past 180° the angle from q₀ folds back: the object is coming round the other side.' : '';
             return `slerp's angle grows in a straight line to ${deg(total)}; nlerp's (and lerp's) is an S-curve, behind slerp at first and ahead after the middle.${folds}`;
           },
-        },
-        {
+        }),
+        plotOverTime<Params>({
           id: 'angular-speed',
           title: 'Angular speed',
-          x: { label: 't' },
+          xLabel: 't',
           y: { label: 'speed', unit: '°/unit t' },
           series: plotSeries,
           data: (p) => curves(p, (m, q0, q1, t) => angularSpeed(m, q0, q1, t, p.shortestPath) / DEG),
-          cursor: (p) => p.t,
           summary: (p) => {
             const { q0, q1 } = keys(p);
             const sp = p.shortestPath;
             return `slerp turns at a constant ${deg(angularSpeed('slerp', q0, q1, 0, sp), 0)} per unit of t; nlerp starts at ${deg(angularSpeed('nlerp', q0, q1, 0, sp), 0)} and peaks at ${deg(angularSpeed('nlerp', q0, q1, 0.5, sp), 0)} in the middle.`;
           },
-        },
-        {
+        }),
+        plotOverTime<Params>({
           id: 'quat-norm',
           title: 'Length |q(t)| of the interpolated quaternion',
-          x: { label: 't' },
+          xLabel: 't',
           y: { label: '|q|' },
           series: plotSeries,
           data: (p) => curves(p, (m, q0, q1, t) => quatNormAt(m, q0, q1, t, p.shortestPath)),
-          cursor: (p) => p.t,
           summary: (p) => {
             const { q0, q1 } = keys(p);
             return `lerp's quaternion shrinks to ${formatNumber(quatNormAt('lerp', q0, q1, 0.5, p.shortestPath), 3)} at t = 0.5 (cos ω/2); nlerp's and slerp's stay at 1.`;
           },
-        },
+        }),
       ],
       readouts: (p) => {
         const { q0, q1 } = keys(p);

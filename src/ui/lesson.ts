@@ -84,3 +84,12 @@ export interface LessonDef<S extends Schema> {
 export function defineLesson<S extends Schema>(lesson: LessonDef<S>): LessonDef<S> {
   return lesson;
 }
+
+/**
+ * A plot against the lesson's time t (x axis "time t", its cursor at the
+ * current t): the common case, so a lesson writes only what it plots.
+ */
+export function plotOverTime<P extends { t: number }>(def: Omit<PlotDef<P>, 'x' | 'cursor'> & { xLabel?: string }): PlotDef<P> {
+  const { xLabel = 'time t', ...rest } = def;
+  return { ...rest, x: { label: xLabel }, cursor: (p) => p.t };
+}
