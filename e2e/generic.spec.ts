@@ -300,10 +300,15 @@ for (const lesson of lessons) {
       };
       for (const [j, c] of all.entries()) {
         const control = page.locator(c.selector).nth(c.occurrence);
-        if (!(await control.isVisible()) || (await control.isDisabled())) {
+        // One round trip for what the step needs to know first.
+        const pre = await control.evaluate((e) => ({
+          usable: e.checkVisibility({ visibilityProperty: true }) && !(e as HTMLInputElement).disabled,
+          search: location.search,
+        }));
+        if (!pre.usable) {
           test.info().annotations.push({ type: 'skipped control', description: `${c.label}: hidden or disabled after earlier changes` });
         } else {
-          const beforeSearch = await page.evaluate(() => location.search);
+          const beforeSearch = pre.search;
           const what = await changeControl(control, c, schema, beforeParams);
           if (!what) {
             failures.push(`${c.label}: found no other valid value to set`);
@@ -315,10 +320,17 @@ for (const lesson of lessons) {
             await frame(page);
             // Any figure that read the parameter may show the change (a control under one figure can be
             // read by another). The others were not updated, so their last hashes still hold; the
-            // checkpoints below compare every figure afresh.
-            const readers = await page.evaluate((name) => window.__lesson!.readers(name), c.param);
-            const afterHash = { ...beforeHash, ...(await hashes(page, readers)) };
-            const afterParams = await params(page);
+            // checkpoints below compare every figure afresh. Readers, their pixels and the params in one trip.
+            const now = await page.evaluate((name) => {
+              const l = window.__lesson!;
+              const readers = l.readers(name);
+              const h: Record<string, string> = {};
+              for (const [id, snap] of Object.entries(l.snapshot(readers))) h[id] = snap.hash;
+              return { readers, hashes: h, params: l.params };
+            }, c.param);
+            const readers = now.readers;
+            const afterHash = { ...beforeHash, ...now.hashes };
+            const afterParams = now.params as Params;
             if (sameValue(afterParams[c.param], beforeParams[c.param])) failures.push(`${c.label}: ${what} did not change __lesson.params.${c.param}`);
             if (Object.keys(afterHash).every((id) => afterHash[id] === beforeHash[id])) failures.push(`${c.label}: ${what} changed no figure's pixels (read by ${readers.join(', ') || 'no figure'})`);
             await urlChanged;
@@ -501,20 +513,25 @@ async function keyboardCheck(page: Page): Promise<void> {
       })
       .filter((c) => ['range', 'number', 'select', 'checkbox'].includes(c.kind)),
   );
+  // Focus and read in one round trip, press, read again in one: the page's state is what is checked.
+  const read = (key: string, param: string | null, focus: boolean) =>
+    page.evaluate(
+      ({ key, param, focus }) => {
+        const e = document.querySelector<HTMLInputElement>(`[data-e2e-focus="${key}"]`)!;
+        if (focus) e.focus();
+        return { value: e.type === 'checkbox' ? String(e.checked) : e.value, param: param ? window.__lesson!.params[param] : undefined, focused: document.activeElement === e };
+      },
+      { key, param, focus },
+    );
   for (const c of controls) {
-    const el = page.locator(`[data-e2e-focus="${c.key}"]`);
-    await el.focus();
-    const before = await el.evaluate((e) => ((e as HTMLInputElement).type === 'checkbox' ? String((e as HTMLInputElement).checked) : (e as HTMLInputElement).value));
-    const p0 = c.param ? (await params(page))[c.param] : undefined;
+    const before = await read(c.key, c.param, true);
+    if (!before.focused) failures.push(`${c.desc}: could not take the focus`);
     const key =
       c.kind === 'range' ? (c.atMax ? 'ArrowLeft' : 'ArrowRight') : c.kind === 'number' ? (c.atMax ? 'ArrowDown' : 'ArrowUp') : c.kind === 'select' ? (c.lastOption ? 'ArrowUp' : 'ArrowDown') : 'Space';
     await page.keyboard.press(key);
-    const after = await el.evaluate((e) => ((e as HTMLInputElement).type === 'checkbox' ? String((e as HTMLInputElement).checked) : (e as HTMLInputElement).value));
-    if (after === before) failures.push(`${c.desc}: ${key} did not change its value (${before})`);
-    if (c.param) {
-      const p1 = (await params(page))[c.param];
-      if (sameValue(p0, p1)) failures.push(`${c.desc}: ${key} did not change __lesson.params.${c.param}`);
-    }
+    const after = await read(c.key, c.param, false);
+    if (after.value === before.value) failures.push(`${c.desc}: ${key} did not change its value (${before.value})`);
+    if (c.param && sameValue(before.param, after.param)) failures.push(`${c.desc}: ${key} did not change __lesson.params.${c.param}`);
   }
   expect(failures, failures.join('\n')).toEqual([]);
 }
