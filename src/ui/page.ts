@@ -326,13 +326,20 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     const url = `${location.pathname}${q ? `?${q}` : ''}${location.hash}`;
     if (url !== `${location.pathname}${location.search}${location.hash}`) history.replaceState(history.state, '', url);
   };
-  // Throttled, not debounced: a clock ticking every frame must not keep postponing an edit.
+  // Throttled, not debounced: a clock ticking every frame must not keep postponing an edit. The
+  // first edit after a quiet spell is written at once (a click shows in the address bar at once);
+  // a stream of edits (a drag, a playing clock) is written at most every URL_INTERVAL_MS.
+  let lastUrlWrite = -Infinity;
+  const flushUrl = () => {
+    urlTimer = 0;
+    lastUrlWrite = performance.now();
+    writeUrl();
+  };
   const scheduleUrl = () => {
     if (urlTimer) return;
-    urlTimer = window.setTimeout(() => {
-      urlTimer = 0;
-      writeUrl();
-    }, URL_INTERVAL_MS);
+    const wait = URL_INTERVAL_MS - (performance.now() - lastUrlWrite);
+    if (wait <= 0) flushUrl();
+    else urlTimer = window.setTimeout(flushUrl, wait);
   };
 
   /** The one way any value changes: validated, shown, rendered, written to the URL. */
