@@ -10,8 +10,7 @@
  * (src/core/simulation.ts), so a link with its time and seed shows it again.
  */
 import { squaredNorm } from '../../src/core/quaternion';
-import { SimulationRunner, stepsAt } from '../../src/core/simulation';
-import { spinSimulation } from '../../src/core/spin';
+import { stepsAt } from '../../src/core/simulation';
 import { figureScene, tile, whole } from '../../src/render/figure';
 import { Arrow, orientationMarker, orient } from '../../src/render/gizmos3d';
 import type { Scene, SceneContext } from '../../src/render/stage';
@@ -19,7 +18,7 @@ import { palette } from '../../src/render/theme';
 import { View3D } from '../../src/render/view';
 import { formatNumber } from '../../src/ui/format';
 import type { Params } from './lesson';
-import { SPIN_AXIS, spinSetupOf } from './spin-model';
+import { SPIN_AXIS, spinStateAt } from './spin-model';
 
 /** Largest size the growing object is drawn at (its true factor is printed). */
 const MAX_DRAWN_SCALE = 1.8;
@@ -37,22 +36,15 @@ export function createSpinScene(ctx: SceneContext<Params>): Scene<Params> {
     });
     kit.orbit(views);
 
-    const setup = { axis: SPIN_AXIS, rate: 0, dt: 1 / 60, noise: 0, seed: 1 };
-    const runner = new SimulationRunner(spinSimulation(setup), 64);
-
     return {
       views,
       gap: palette.grid,
       layout(w, h) {
         tile(views, whole(w, h), w >= 1.3 * h ? 'row' : 'column');
       },
-      draw(p, changed) {
-        // Any setting but the time starts the simulation again.
-        if (changed === null || changed.size > 1 || !changed.has('spinTime')) {
-          spinSetupOf(setup, p);
-          runner.reset();
-        }
-        const s = runner.seek(stepsAt(p.spinTime, setup.dt));
+      draw(p) {
+        // The one runner the readouts and the plot use too: it restarts when a setting but the time changes.
+        const s = spinStateAt(p);
         orient(objects[0], s.truth);
         const n2 = squaredNorm(s.euler);
         // The sandwich scales by |q|²; the quaternion's direction is the rotation.
@@ -63,7 +55,7 @@ export function createSpinScene(ctx: SceneContext<Params>): Scene<Params> {
         views.forEach((v, i) => kit.labels.add(TITLES[i], v.x + 8, v.y + 6, 'title'));
         const grown = n2 > MAX_DRAWN_SCALE ? ` (drawn at ×${MAX_DRAWN_SCALE})` : '';
         kit.labels.add(`size ×|q|² = ${formatNumber(n2, 2)}${grown}`, views[1].x + 8, views[1].y + 24, 'muted');
-        kit.labels.add(`step ${runner.steps}, dt = 1/${p.spinSteps} s`, views[0].x + 8, views[0].y + 24, 'muted');
+        kit.labels.add(`step ${stepsAt(p.spinTime, 1 / Number(p.spinSteps))}, dt = 1/${p.spinSteps} s`, views[0].x + 8, views[0].y + 24, 'muted');
       },
     };
   });

@@ -14,7 +14,7 @@ type SpinParams = Pick<Params, 'spinTime' | 'spinRate' | 'spinSteps' | 'spinNois
 export const SPIN_AXIS = directionFromAzimuthElevation(new Float64Array(3), 30 * DEG, 55 * DEG);
 
 /** The simulation setup a state of the figure asks for (written into out). */
-export function spinSetupOf(out: SpinSetup & { axis: Float64Array }, p: Readonly<SpinParams>): SpinSetup {
+function spinSetupOf(out: SpinSetup & { axis: Float64Array }, p: Readonly<SpinParams>): SpinSetup {
   out.rate = p.spinRate * DEG;
   out.dt = 1 / Number(p.spinSteps);
   out.noise = p.spinNoise * DEG;

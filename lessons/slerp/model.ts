@@ -4,7 +4,7 @@
  * The math itself is in src/core/slerp.ts and src/core/quaternion.ts.
  */
 import { DEG, directionFromAzimuthElevation } from '../../src/core/angles';
-import { fromAxisAngle, identity, multiply, type Quat } from '../../src/core/quaternion';
+import { fromAxisAngle, identity, multiply, norm, type Quat } from '../../src/core/quaternion';
 import { interpolate, type InterpolationMethod, type SlerpBranch } from '../../src/core/slerp';
 import { palette } from '../../src/render/theme';
 import { formatAngle } from '../../src/ui/format';
@@ -88,10 +88,5 @@ export function quatNormAt(
   t: number,
   shortestPath = true,
 ): number {
-  interpolate(normScratch, method, a, b, t, shortestPath);
-  const x = normScratch[0];
-  const y = normScratch[1];
-  const z = normScratch[2];
-  const w = normScratch[3];
-  return Math.sqrt(x * x + y * y + z * z + w * w);
+  return norm(interpolate(normScratch, method, a, b, t, shortestPath));
 }

@@ -120,8 +120,10 @@ function onFrame(now: number): void {
 
 /** Renders everything pending right now (the test hook's frame()). */
 export function flushRenders(): void {
-  // Iterate a snapshot: a render may request another frame.
-  const list = [...dirty];
+  // Move to a reused list first: a render may request another frame (into `dirty`, for the next one).
+  for (const r of dirty) pending.push(r);
   dirty.clear();
-  for (const r of list) r.renderNow();
+  for (let i = 0; i < pending.length; i++) pending[i].renderNow();
+  pending.length = 0;
 }
+const pending: Renderable[] = [];
