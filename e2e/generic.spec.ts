@@ -31,12 +31,16 @@ import {
   seedOf,
   snapshots,
   test,
+  waitForLesson,
   type ParamSpec,
   type Params,
   type Schema,
 } from './helpers';
 import { expectationFor, sampleQueries, SAMPLE_KINDS, searchOf } from './hostile';
 import { lessons, type E2ELesson } from './lessons';
+
+/** An LMS frame (Canvas, Moodle) as instructors size it: the embed must fit it whole. */
+const EMBED_FRAME = { width: 800, height: 500 };
 
 const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'];
 /**
@@ -55,7 +59,11 @@ const remountsFor = (_: E2ELesson) => REMOUNTS;
  * lesson, so the first lesson's page checks it and the others skip it.
  */
 async function axe(page: Page, what: string, { skipMath = false } = {}): Promise<void> {
-  const builder = new AxeBuilder({ page }).withTags(AXE_TAGS);
+  // Legacy mode runs axe in the page itself. The default opens a blank page to merge per-frame
+  // results: a page creation per check, and our page sent to the background (slow frames) meanwhile.
+  // Lesson pages have no iframes, so both modes check the same nodes; legacy measured 1.7 s against
+  // 3.0 s on a lesson page and 0.3 s against 0.9 s on an embed.
+  const builder = new AxeBuilder({ page }).withTags(AXE_TAGS).setLegacyMode(true);
   const result = await (skipMath ? builder.exclude('math') : builder).analyze();
   const report = result.violations
     .map(
@@ -142,7 +150,7 @@ for (const lesson of lessons) {
   test.describe(`lesson ${lesson.slug}`, () => {
     // One page at the default state serves the checks that only read it, or
     // change it and put it back: each page load costs seconds on software GL.
-    test(`default page: loads clean, axe, context loss, ${remountsFor(lesson)} remounts, keyboard`, async ({ page, guard }) => {
+    test(`default page: loads clean, axe, context loss, ${remountsFor(lesson)} remounts, keyboard, print, progress`, async ({ page, guard }) => {
       slow(3);
       await openLesson(page, url(lesson));
 
@@ -258,6 +266,10 @@ for (const lesson of lessons) {
         await page.waitForTimeout(350);
         expect(await page.evaluate(() => location.search), 'the playback speed is a viewer preference, not state').not.toMatch(/speed/i);
       });
+
+      // Last: it answers a question and loads the page again.
+      await test.step('print: each figure a still with its labels, its plots, every explanation open', () => printCheck(page, lesson));
+      await test.step('progress: an answer survives a reload and shows on the home page; "Forget my answers" forgets it', () => progressCheck(page, lesson));
     });
 
     test('controls change the pixels and the URL, and the URL restores them', async ({ page, context }) => {
@@ -297,6 +309,8 @@ for (const lesson of lessons) {
           if (restoredHash[id] !== afterHash[id]) failures.push(`after ${after}: ${search} restores different pixels in figure ${id}`);
         }
         if (await fresh.locator('.notice').count()) failures.push(`after ${after}: ${search} shows a notice: ${await fresh.locator('.notice').first().textContent()}`);
+        // Back to the page under test: a page in the background gets few animation frames.
+        await page.bringToFront();
       };
       for (const [j, c] of all.entries()) {
         const control = page.locator(c.selector).nth(c.occurrence);
@@ -343,10 +357,14 @@ for (const lesson of lessons) {
       expect(failures, failures.join('\n')).toEqual([]);
     });
 
-    test('embed mode: the figure alone, no axe violations, and its height posted to the parent frame', async ({ page, baseURL }) => {
+    test(`embed mode in a ${EMBED_FRAME.width} × ${EMBED_FRAME.height} frame: the figure alone, its picture and a control in view, no axe violations, its height posted to the parent`, async ({ page, baseURL }) => {
       slow(2);
+      // The size of an instructor's LMS frame: every check here holds there.
+      await page.setViewportSize(EMBED_FRAME);
+      const failures: string[] = [];
       for (const id of lesson.figures) {
         await openLesson(page, url(lesson, `?embed=1&figure=${id}`));
+        failures.push(...(await embedFit(page, id)));
         for (const chrome of ['.site-header', '.site-footer', '.pager', 'article']) {
           await expect(page.locator(chrome), `${id}: ${chrome} in embed mode`).toBeHidden();
         }
@@ -358,6 +376,7 @@ for (const lesson of lessons) {
         expect(Object.keys(await hashes(page))).toEqual([id]);
         await test.step(`axe: the embedded figure ${id}`, () => axe(page, `lessons/${lesson.slug}/?embed=1&figure=${id}`, { skipMath: true }));
       }
+      expect(failures, failures.join('\n')).toEqual([]);
       // An instructor's page, on the same origin, resizing the iframe as an LMS does.
       const parentUrl = new URL('__e2e/parent.html', baseURL).href;
       await page.route(parentUrl, (route) =>
@@ -534,6 +553,109 @@ async function keyboardCheck(page: Page): Promise<void> {
     if (c.param && sameValue(before.param, after.param)) failures.push(`${c.desc}: ${key} did not change __lesson.params.${c.param}`);
   }
   expect(failures, failures.join('\n')).toEqual([]);
+}
+
+/** Answers the first question rightly (for progressCheck), then prints: stills with every on-screen label inside, plots, open explanations. */
+async function printCheck(page: Page, lesson: E2ELesson): Promise<void> {
+  const q = page.locator('section.question').first();
+  if ((await q.count()) > 0) {
+    if ((await q.getAttribute('data-kind')) === 'choice') await q.locator('input[data-correct="true"]').first().check();
+    else await q.locator('input[type=text]').fill(String(await q.getAttribute('data-answer')));
+    await q.locator('.question-check').click();
+    await expect(q).toHaveAttribute('data-state', 'right');
+  }
+
+  // Labels on screen, per figure.
+  const onScreen = await page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('figure[data-figure]')].map((f) => ({
+      id: f.dataset.figure!,
+      labels: [...f.querySelectorAll<HTMLElement>('.figure-label')].filter((l) => !l.hidden && l.textContent).map((l) => l.textContent!),
+    })),
+  );
+  expect(onScreen.map((f) => f.id)).toEqual(lesson.figures);
+
+  await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+  await page.emulateMedia({ media: 'print' });
+  const printed = await page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('figure[data-figure]')].map((f) => {
+      const still = f.querySelector<HTMLImageElement>('[data-stage] img.print-still');
+      const box = still?.getBoundingClientRect();
+      const canvas = f.querySelector('canvas');
+      const inside = (r: DOMRect) => !!box && r.left >= box.left - 1 && r.right <= box.right + 1 && r.top >= box.top - 1 && r.bottom <= box.bottom + 1;
+      return {
+        id: f.dataset.figure!,
+        still: !!still && still.complete && still.naturalWidth > 0 && box!.width > 100 && box!.height > 50,
+        canvasHidden: !canvas || getComputedStyle(canvas).display === 'none',
+        labels: [...f.querySelectorAll<HTMLElement>('.figure-label')]
+          .filter((l) => !l.hidden && l.textContent && l.getBoundingClientRect().width > 0 && inside(l.getBoundingClientRect()))
+          .map((l) => l.textContent!),
+        plots: [...f.querySelectorAll<HTMLElement>('.plot canvas')].filter((c) => c.getBoundingClientRect().height > 0).length,
+        plotsOnPage: f.querySelectorAll('.plot canvas').length,
+      };
+    }),
+  );
+  for (const [i, p] of printed.entries()) {
+    expect(p.still, `${p.id}: a still inside the stage`).toBe(true);
+    expect(p.canvasHidden, p.id).toBe(true);
+    expect(p.labels, `${p.id}: every label shown on screen is printed over the still`).toEqual(onScreen[i].labels);
+    expect(p.plots, `${p.id}: plots print`).toBe(p.plotsOnPage);
+  }
+  // Every explanation is open and visible on paper, and closes again after.
+  const reveals = page.locator('details.question-reveal');
+  const n = await reveals.count();
+  for (let i = 0; i < n; i++) await expect(reveals.nth(i)).toHaveAttribute('open', '');
+  if (n) await expect(reveals.last().locator('p').first()).toBeVisible();
+  await page.emulateMedia({ media: 'screen' });
+  await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
+  if (n > 1) await expect(reveals.nth(1)).not.toHaveAttribute('open', '');
+}
+
+/** After printCheck answered the first question: the home page's card, the lesson again, then forgetting. */
+async function progressCheck(page: Page, lesson: E2ELesson): Promise<void> {
+  const q = page.locator('section.question').first();
+  if ((await q.count()) === 0) return;
+  const total = await page.locator('section.question').count();
+  const line = `1 of ${total} question${total === 1 ? '' : 's'} answered, 1 right`;
+  // The home page (no figures: a cheap load), then the lesson without revealing its figures.
+  await page.goto('./');
+  await expect(page.locator(`[data-progress="${lesson.slug}"]`)).toHaveText(line);
+  await page.goto(lesson.path);
+  await waitForLesson(page);
+  await expect(q).toHaveAttribute('data-state', 'right');
+  const progress = page.locator('[data-lesson-progress]');
+  await expect(progress).toContainText(line);
+  await progress.getByRole('button', { name: 'Forget my answers' }).click();
+  await expect(progress).toBeHidden();
+  await expect(q).not.toHaveAttribute('data-state', /./);
+  expect(await page.evaluate((slug) => localStorage.getItem(`basic-animation:progress:${slug}`), lesson.slug)).toBeNull();
+}
+
+/** In an embed frame: the canvas inside it, a control in view and not covered, no scrolling. */
+async function embedFit(page: Page, id: string): Promise<string[]> {
+  const fit = await page.evaluate((fid) => {
+    const inFrame = (r: DOMRect) => r.width > 0 && r.height > 0 && r.left >= -0.5 && r.top >= -0.5 && r.right <= innerWidth + 0.5 && r.bottom <= innerHeight + 0.5;
+    const fig = document.querySelector(`figure[data-figure="${fid}"]`);
+    const canvas = fig?.querySelector('[data-stage] canvas');
+    const controls = [...(fig?.querySelectorAll<HTMLElement>('.controls input, .controls select, .controls button') ?? [])];
+    const visible = controls.filter((c) => {
+      const r = c.getBoundingClientRect();
+      if (!inFrame(r)) return false;
+      const hit = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
+      return hit === c || c.contains(hit) || (hit instanceof HTMLLabelElement && hit.control === c);
+    });
+    return {
+      canvas: canvas ? inFrame(canvas.getBoundingClientRect()) : false,
+      canvasRect: canvas ? JSON.stringify(canvas.getBoundingClientRect().toJSON()) : 'none',
+      controls: visible.length,
+      docHeight: document.documentElement.scrollHeight,
+      frameHeight: innerHeight,
+    };
+  }, id);
+  const out: string[] = [];
+  if (!fit.canvas) out.push(`${id}: the canvas is not inside the frame (${fit.canvasRect})`);
+  if (fit.controls === 0) out.push(`${id}: no control is in view in the frame`);
+  if (fit.docHeight > fit.frameHeight + 1) out.push(`${id}: the embed is ${fit.docHeight} px tall in a ${fit.frameHeight} px frame`);
+  return out;
 }
 
 /** This test may take k times the configured timeout (it loads many pages). */

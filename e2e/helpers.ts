@@ -127,16 +127,15 @@ export async function waitForLesson(page: Page, timeoutMs = 20_000 * TIMEOUT_SCA
 }
 
 /**
- * Opens a lesson URL (relative to the base URL), waits for the hook, and
- * scrolls every figure into view in turn so each has mounted and drawn.
- */
-/**
  * Opens a lesson page and waits for it; by default also scrolls every figure
  * into view so all of them have mounted. `reveal: false` keeps only the
  * figures near the first screen (what a reader gets on load): cheaper, for
  * tests that read the state rather than every figure's pixels.
  */
 export async function openLesson(page: Page, url: string, { reveal: all = true }: { reveal?: boolean } = {}): Promise<void> {
+  // A test with two pages: the one in the background gets a few animation frames a second (measured:
+  // 280 ms per frame against 25 ms in front), and every frame-bound wait on it crawls.
+  if (page.context().pages().length > 1) await page.bringToFront();
   await page.goto(url);
   await waitForLesson(page);
   if (all) await reveal(page);

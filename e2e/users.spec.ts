@@ -2,16 +2,16 @@
  * The course as its users meet it, generic over every lesson (issue 8):
  * a student on a phone (a swipe on a figure scrolls the page; the focus ring
  * of a focused canvas is not clipped; keyboard edits are announced, the clock
- * is quiet), and an instructor's 800 × 500 embed frame (the picture and a
- * control in view). One phone page load per lesson, one embed load per figure.
- * The snippet's height and the embed query are unit-tested in tests/ui/embed-fit.test.ts.
+ * is quiet), in one phone page load per lesson. An instructor's 800 × 500
+ * embed frame is checked by the generic suite's embed test, on the loads it
+ * already makes; the snippet's height and the embed query are unit-tested in
+ * tests/ui/embed-fit.test.ts.
  */
 import type { CDPSession, Page } from '@playwright/test';
 import { expect, reveal, test, waitForLesson } from './helpers';
 import { lessons } from './lessons';
 
 const PHONE = { width: 390, height: 844 };
-const FRAME = { width: 800, height: 500 };
 
 /** A one-finger swipe from (x, y) up by `dy` CSS px, as a phone's touch screen sends it. */
 async function swipeUp(cdp: CDPSession, x: number, y: number, dy: number): Promise<void> {
@@ -189,41 +189,6 @@ for (const lesson of lessons) {
         }
         expect(failures, failures.join('\n')).toEqual([]);
       });
-    });
-
-    test('each figure embedded in an 800 × 500 frame shows its picture and a control', async ({ page }) => {
-      await page.setViewportSize(FRAME);
-      const failures: string[] = [];
-      const t0 = Date.now();
-      for (const id of lesson.figures) {
-        await page.goto(`${lesson.path}?embed=1&figure=${id}`);
-        await waitForLesson(page);
-        const fit = await page.evaluate((fid) => {
-          const inFrame = (r: DOMRect) => r.width > 0 && r.height > 0 && r.left >= -0.5 && r.top >= -0.5 && r.right <= innerWidth + 0.5 && r.bottom <= innerHeight + 0.5;
-          const fig = document.querySelector(`figure[data-figure="${fid}"]`);
-          const canvas = fig?.querySelector('[data-stage] canvas');
-          const controls = [...(fig?.querySelectorAll<HTMLElement>('.controls input, .controls select, .controls button') ?? [])];
-          const visible = controls.filter((c) => {
-            const r = c.getBoundingClientRect();
-            if (!inFrame(r)) return false;
-            const hit = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
-            return hit === c || c.contains(hit) || (hit instanceof HTMLLabelElement && hit.control === c);
-          });
-          return {
-            canvas: canvas ? inFrame(canvas.getBoundingClientRect()) : false,
-            canvasRect: canvas ? JSON.stringify(canvas.getBoundingClientRect().toJSON()) : 'none',
-            controls: visible.length,
-            docHeight: document.documentElement.scrollHeight,
-          };
-        }, id);
-        if (!fit.canvas) failures.push(`${id}: the canvas is not inside the frame (${fit.canvasRect})`);
-        if (fit.controls === 0) failures.push(`${id}: no control is in view in the frame`);
-        if (fit.docHeight > FRAME.height + 1) failures.push(`${id}: the embed is ${fit.docHeight} px tall in a ${FRAME.height} px frame`);
-      }
-      const perLesson = (Date.now() - t0) / 1000;
-      test.info().annotations.push({ type: 'embed seconds', description: `${lesson.slug}: ${perLesson.toFixed(1)} s for ${lesson.figures.length} figures` });
-      console.log(`users.spec embed check, ${lesson.slug}: ${perLesson.toFixed(1)} s for ${lesson.figures.length} figures`);
-      expect(failures, failures.join('\n')).toEqual([]);
     });
   });
 }

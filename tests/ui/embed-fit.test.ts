@@ -2,7 +2,7 @@
  * The fitted embed layout's pure parts (src/ui/embed.ts): the snippet's
  * height, the state an embed records while a clock plays, and the agreement
  * of the layout's constants with site.css. The layout itself is checked in
- * e2e/users.spec.ts (an 800 × 500 frame).
+ * e2e/generic.spec.ts's embed test (an 800 × 500 frame).
  */
 import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
