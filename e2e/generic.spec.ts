@@ -286,6 +286,7 @@ for (const lesson of lessons) {
       const lastOfParam = all.flatMap((c, j) => (all[j + 1]?.param === c.param ? [] : [j]));
       const checkpoints = new Set([lastOfParam[Math.floor((lastOfParam.length - 1) / 2)], all.length - 1]);
       const fresh = await context.newPage();
+      await page.bringToFront(); // a new page takes the front, and a page behind gets few frames
       const failures: string[] = [];
       let beforeHash = await hashes(page);
       let beforeParams = await params(page);
