@@ -506,8 +506,17 @@ async function keyboardCheck(page: Page): Promise<void> {
   });
   const wanted = expected.inFigures.map((e) => e.key);
   let visited = new Set<string>();
-  for (let pressed = 0; pressed < expected.total + 20; ) {
-    for (let k = 0; k < 25; k++, pressed++) await page.keyboard.press('Tab');
+  // The key events Playwright's keyboard.press('Tab') sends, 25 at a time without waiting for each
+  // answer: the browser handles them in order, and the round trips no longer add up.
+  const cdp = await page.context().newCDPSession(page);
+  const tab = { windowsVirtualKeyCode: 9, code: 'Tab', key: 'Tab' };
+  for (let pressed = 0; pressed < expected.total + 20; pressed += 25) {
+    await Promise.all(
+      Array.from({ length: 25 }, () => [
+        cdp.send('Input.dispatchKeyEvent', { type: 'rawKeyDown', ...tab }),
+        cdp.send('Input.dispatchKeyEvent', { type: 'keyUp', ...tab }),
+      ]).flat(),
+    );
     const log = await page.evaluate(() => (window as unknown as { __e2eFocus: string[] }).__e2eFocus);
     visited = new Set(log);
     if (wanted.every((k) => visited.has(k)) || log.indexOf(log[0], 1) > 0) break; // all seen, or wrapped around
@@ -533,25 +542,42 @@ async function keyboardCheck(page: Page): Promise<void> {
       })
       .filter((c) => ['range', 'number', 'select', 'checkbox'].includes(c.kind)),
   );
-  // Focus and read in one round trip, press, read again in one: the page's state is what is checked.
-  const read = (key: string, param: string | null, focus: boolean) =>
+  // One round trip reads the last control after its key press and focuses and reads the next; then
+  // the press. The page's state is what is checked.
+  type Read = { value: string; param: unknown; focused: boolean };
+  const step = (last: { key: string; param: string | null } | null, next: { key: string; param: string | null } | null) =>
     page.evaluate(
-      ({ key, param, focus }) => {
-        const e = document.querySelector<HTMLInputElement>(`[data-e2e-focus="${key}"]`)!;
-        if (focus) e.focus();
-        return { value: e.type === 'checkbox' ? String(e.checked) : e.value, param: param ? window.__lesson!.params[param] : undefined, focused: document.activeElement === e };
+      ({ last, next }) => {
+        const read = (c: { key: string; param: string | null }) => {
+          const e = document.querySelector<HTMLInputElement>(`[data-e2e-focus="${c.key}"]`)!;
+          return { e, value: e.type === 'checkbox' ? String(e.checked) : e.value, param: c.param ? window.__lesson!.params[c.param] : undefined };
+        };
+        const after = last ? read(last) : null;
+        let before = null;
+        if (next) {
+          const r = read(next);
+          r.e.focus();
+          before = { value: r.value, param: r.param, focused: document.activeElement === r.e };
+        }
+        return { after: after && { value: after.value, param: after.param, focused: true }, before };
       },
-      { key, param, focus },
-    );
-  for (const c of controls) {
-    const before = await read(c.key, c.param, true);
-    if (!before.focused) failures.push(`${c.desc}: could not take the focus`);
+      { last, next },
+    ) as Promise<{ after: Read | null; before: Read | null }>;
+  let pending: { c: (typeof controls)[number]; key: string; before: Read } | null = null;
+  for (let i = 0; i <= controls.length; i++) {
+    const c = controls[i] ?? null;
+    const r = await step(pending && { key: pending.c.key, param: pending.c.param }, c && { key: c.key, param: c.param });
+    if (pending && r.after) {
+      const { c: p, key, before } = pending;
+      if (r.after.value === before.value) failures.push(`${p.desc}: ${key} did not change its value (${before.value})`);
+      if (p.param && sameValue(before.param, r.after.param)) failures.push(`${p.desc}: ${key} did not change __lesson.params.${p.param}`);
+    }
+    if (!c || !r.before) break;
+    if (!r.before.focused) failures.push(`${c.desc}: could not take the focus`);
     const key =
       c.kind === 'range' ? (c.atMax ? 'ArrowLeft' : 'ArrowRight') : c.kind === 'number' ? (c.atMax ? 'ArrowDown' : 'ArrowUp') : c.kind === 'select' ? (c.lastOption ? 'ArrowUp' : 'ArrowDown') : 'Space';
     await page.keyboard.press(key);
-    const after = await read(c.key, c.param, false);
-    if (after.value === before.value) failures.push(`${c.desc}: ${key} did not change its value (${before.value})`);
-    if (c.param && sameValue(before.param, after.param)) failures.push(`${c.desc}: ${key} did not change __lesson.params.${c.param}`);
+    pending = { c, key, before: r.before };
   }
   expect(failures, failures.join('\n')).toEqual([]);
 }
