@@ -25,7 +25,6 @@ import {
   invalidParams,
   openLesson,
   params,
-  reveal,
   sameValue,
   schemaOf,
   seedOf,
@@ -44,10 +43,10 @@ const EMBED_FRAME = { width: 800, height: 500 };
 
 const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'];
 /**
- * Remounts in the leak check. Each must free its WebGL context
- * (forceContextLoss): the test checks every disposed canvas's context is lost,
- * which catches a leak at once, without piling up the ~16 live contexts it
- * takes before Chromium warns.
+ * Remounts in the leak check. The figures share one WebGL context, which
+ * stays; each remount must give back every geometry and texture (the page
+ * counts what is left when the last figure is disposed), free the old
+ * canvases, and make no new context.
  */
 const REMOUNTS = 2;
 const remountsFor = (_: E2ELesson) => REMOUNTS;
@@ -170,45 +169,39 @@ for (const lesson of lessons) {
 
       await test.step('axe: the lesson page', () => axe(page, `lessons/${lesson.slug}/`, { skipMath: lesson !== lessons[0] }));
 
-      await test.step('context loss and restore: a notice, then the same pixels', async () => {
+      await test.step('context loss and restore: a notice in every figure, then the same pixels', async () => {
         const before = await hashes(page);
-        for (const id of lesson.figures) {
-          await reveal(page, id);
-          const fig = page.locator(`figure[data-figure="${id}"]`);
-          const status = fig.locator('.figure-status');
-          await fig.locator('[data-stage] canvas').evaluate((c) => {
-            const ext = (c as HTMLCanvasElement).getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
-            (c as unknown as { __e2eLose: WEBGL_lose_context }).__e2eLose = ext;
-            ext.loseContext();
-          });
-          await expect(status, `${id}: a notice while the context is lost`).toHaveText(/\S/);
-          await expect(status).toBeVisible();
-          await fig.locator('[data-stage] canvas').evaluate((c) => (c as unknown as { __e2eLose: WEBGL_lose_context }).__e2eLose.restoreContext());
-          await expect(status, `${id}: notice cleared after restore`).toHaveText('');
-          await frame(page);
-          expect(await page.evaluate((f) => window.__lesson!.info().figures[f].lost, id)).toBe(false);
-          // Only this figure's context was lost: its pixels must come back (the others never changed).
-          expect((await hashes(page, [id]))[id], `${id}: pixels after restore`).toBe(before[id]);
+        // The figures share the page's one context: a GPU reset loses it for all of them at once.
+        await page.evaluate(() => window.__lesson!.loseContext(true));
+        const status = page.locator('figure[data-figure] .figure-status');
+        for (const [i, id] of lesson.figures.entries()) {
+          await expect(status.nth(i), `${id}: a notice while the context is lost`).toHaveText(/\S/);
+          await expect(status.nth(i)).toBeVisible();
         }
+        await page.evaluate(() => window.__lesson!.loseContext(false));
+        for (const [i, id] of lesson.figures.entries()) await expect(status.nth(i), `${id}: notice cleared after restore`).toHaveText('');
+        await frame(page);
+        const info = await page.evaluate(() => window.__lesson!.info());
+        for (const id of lesson.figures) expect(info.figures[id].lost, `${id}: still lost`).toBe(false);
+        expect(await hashes(page), 'pixels after restore').toEqual(before);
       });
 
       const remounts = remountsFor(lesson);
       await test.step(`${remounts} remounts (${remounts * lesson.figures.length} contexts): no context warnings, no leaks, same pixels`, async () => {
         const before = await hashes(page);
         const baseline = await page.evaluate(() => window.__lesson!.info());
-        const lostBefore = await page.evaluate(() => {
-          // Keep the canvases of this mount: after the remount their contexts must be lost (freed), not merely detached.
+        expect(baseline.contexts, 'the figures share one WebGL context').toBe(1);
+        await page.evaluate(() => {
+          // Keep the canvases of this mount: after the remount they must have left the page and freed their pictures.
           const w = window as unknown as { __e2eOld: HTMLCanvasElement[] };
           w.__e2eOld = [...document.querySelectorAll<HTMLCanvasElement>('figure[data-figure] [data-stage] canvas')];
-          return w.__e2eOld.filter((c) => c.getContext('webgl2')!.isContextLost()).length;
         });
-        expect(lostBefore, 'no context lost before the remount').toBe(0);
         for (let i = 0; i < remounts; i++) await page.evaluate(() => window.__lesson!.remount());
         const freed = await page.evaluate(() => {
           const old = (window as unknown as { __e2eOld: HTMLCanvasElement[] }).__e2eOld;
-          return { total: old.length, lost: old.filter((c) => c.getContext('webgl2')!.isContextLost()).length, attached: old.filter((c) => c.isConnected).length };
+          return { total: old.length, freed: old.filter((c) => c.width * c.height === 0).length, attached: old.filter((c) => c.isConnected).length, contexts: window.__lesson!.info().contexts };
         });
-        expect(freed, 'every disposed canvas freed its WebGL context and left the page').toEqual({ total: lesson.figures.length, lost: lesson.figures.length, attached: 0 });
+        expect(freed, 'every disposed canvas left the page and freed its picture; still one WebGL context').toEqual({ total: lesson.figures.length, freed: lesson.figures.length, attached: 0, contexts: 1 });
         const after = await hashes(page);
         const info = await page.evaluate(() => window.__lesson!.info());
         const warnings = guard.messages.filter((m) => /too many active webgl contexts/i.test(m.text));

@@ -1,7 +1,13 @@
 /**
- * The stage owns one canvas and its WebGL2 renderer: size and pixel ratio,
- * render on demand, context loss and restore, disposal, and the test readback.
- * Scenes draw; they never touch these concerns.
+ * The stage owns a figure's canvas: size and pixel ratio, render on demand,
+ * context loss and restore, disposal, and the test readback. Scenes draw;
+ * they never touch these concerns.
+ *
+ * Every stage of a page draws with one WebGL2 context and renderer (SharedGL)
+ * and copies its picture into its own 2D canvas. One context per figure cost
+ * a context and a compile of the same shaders per figure (software GL: about
+ * 70 ms per program, every time), and a browser keeps only about 16 live
+ * contexts per page.
  */
 import { WebGLRenderer } from 'three';
 import { cancelRender, requestRender } from './loop';
@@ -49,6 +55,7 @@ const MAX_PIXEL_RATIO = 2;
 const TIMING_WINDOW = 120;
 
 export interface StageInfo {
+  /** GPU memory of the shared renderer: every live figure's together. */
   memory: { geometries: number; textures: number };
   render: { calls: number; triangles: number; lines: number; points: number };
   programs: number;
@@ -86,12 +93,84 @@ type StageEventMap = HTMLElementEventMap & { webglcontextlost: WebGLContextEvent
 /** Counts shared by every stage of the page, for the tests' leak checks. */
 export const stageStats = { active: 0, mounted: 0, disposed: 0, leakedGeometries: 0, leakedTextures: 0 };
 
+/**
+ * The page's WebGL2 context and renderer, one per antialias setting, made by
+ * the first stage that needs it and kept for the page's life (its compiled
+ * programs serve the next figures and remounts). It is never in the document:
+ * a stage renders into the bottom-left corner of its drawing buffer (grown to
+ * the largest figure) and copies that corner into the stage's canvas.
+ */
+export class SharedGL {
+  readonly canvas = document.createElement('canvas');
+  readonly renderer: WebGLRenderer;
+  readonly stages = new Set<Stage>();
+  lost = false;
+  /** Drawing buffer size in CSS px (the renderer's size). */
+  private width = 0;
+  private height = 0;
+
+  private constructor(readonly antialias: boolean) {
+    const gl = this.canvas.getContext('webgl2', { antialias, alpha: false, powerPreference: 'default' });
+    if (!gl) throw new WebGL2Unavailable();
+    this.renderer = new WebGLRenderer({ canvas: this.canvas, context: gl, antialias });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
+    this.canvas.addEventListener('webglcontextlost', (e) => {
+      // preventDefault tells the browser we will handle a restore.
+      e.preventDefault();
+      this.lost = true;
+      for (const s of this.stages) s.contextLost();
+    });
+    this.canvas.addEventListener('webglcontextrestored', () => {
+      this.lost = false;
+      for (const s of this.stages) s.contextRestored();
+    });
+  }
+
+  private static readonly byAntialias = new Map<boolean, SharedGL>();
+
+  /** The page's context for this setting; @throws WebGL2Unavailable */
+  static get(antialias: boolean): SharedGL {
+    let gl = SharedGL.byAntialias.get(antialias);
+    if (!gl) {
+      gl = new SharedGL(antialias);
+      SharedGL.byAntialias.set(antialias, gl);
+    }
+    return gl;
+  }
+
+  /** How many WebGL contexts the page's figures hold (the tests check it stays at one per setting). */
+  static contexts(): number {
+    return SharedGL.byAntialias.size;
+  }
+
+  /** The tests' context loss: what the browser does when the GPU resets (WEBGL_lose_context). */
+  static simulateLoss(lose: boolean): void {
+    for (const gl of SharedGL.byAntialias.values()) {
+      // Asked for while the context lives: a lost context gives no extensions.
+      gl.loseExt ??= gl.renderer.getContext().getExtension('WEBGL_lose_context');
+      if (lose) gl.loseExt?.loseContext();
+      else gl.loseExt?.restoreContext();
+    }
+  }
+
+  private loseExt: WEBGL_lose_context | null = null;
+
+  /** Grows the drawing buffer to hold a w × h figure (growing only: a resize reallocates it). */
+  fit(w: number, h: number): void {
+    if (w <= this.width && h <= this.height) return;
+    this.width = Math.max(w, this.width);
+    this.height = Math.max(h, this.height);
+    this.renderer.setSize(this.width, this.height, false);
+  }
+}
+
 export class Stage {
   readonly canvas: HTMLCanvasElement;
   readonly renderer: WebGLRenderer;
   width = 1;
   height = 1;
-  lost = false;
+  private readonly gl: SharedGL;
+  private readonly picture: CanvasRenderingContext2D;
   private scene: Scene<unknown> | null = null;
   private readonly resizeObserver: ResizeObserver;
   private readonly timings = new Float64Array(TIMING_WINDOW);
@@ -128,24 +207,15 @@ export class Stage {
     canvas.setAttribute('role', 'img');
     canvas.setAttribute('aria-label', label);
     canvas.tabIndex = 0;
-    const antialias = options.antialias ?? true;
-    const gl = canvas.getContext('webgl2', { antialias, alpha: false, powerPreference: 'default' });
-    if (!gl) throw new WebGL2Unavailable();
+    this.gl = SharedGL.get(options.antialias ?? true);
+    const picture = canvas.getContext('2d', { alpha: false });
+    if (!picture) throw new WebGL2Unavailable();
+    this.picture = picture;
     this.canvas = canvas;
+    this.renderer = this.gl.renderer;
     host.appendChild(canvas);
-    this.renderer = new WebGLRenderer({ canvas, context: gl, antialias });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
-    this.listen(canvas, 'webglcontextlost', (e) => {
-      // preventDefault tells the browser we will handle a restore.
-      e.preventDefault();
-      this.lost = true;
-      this.onStatus('The graphics context was lost (the GPU was reset or is busy). The figure will come back by itself.');
-    });
-    this.listen(canvas, 'webglcontextrestored', () => {
-      this.lost = false;
-      this.onStatus(null);
-      this.invalidate();
-    });
+    this.gl.stages.add(this);
+    if (this.gl.lost) this.contextLost();
     // Capture phase: recorded before any scene's own handler edits a parameter.
     const note = (how: 'key' | 'pointer') => {
       this.lastInput = how;
@@ -158,6 +228,22 @@ export class Stage {
     this.resize();
     stageStats.active++;
     stageStats.mounted++;
+  }
+
+  /** True while the page's context is lost: nothing renders until it is restored. */
+  get lost(): boolean {
+    return this.gl.lost;
+  }
+
+  /** Called by SharedGL. */
+  contextLost(): void {
+    this.onStatus('The graphics context was lost (the GPU was reset or is busy). The figure will come back by itself.');
+  }
+
+  /** Called by SharedGL: the context is back, with every GPU resource to upload again (three.js does). */
+  contextRestored(): void {
+    this.onStatus(null);
+    this.invalidate();
   }
 
   /** Adds a listener removed automatically on dispose. */
@@ -216,7 +302,10 @@ export class Stage {
     if (w === this.width && h === this.height) return;
     this.width = w;
     this.height = h;
-    this.renderer.setSize(w, h, false);
+    // The drawing buffer size three.js's setSize would give a canvas of its own.
+    const pr = this.renderer.getPixelRatio();
+    this.canvas.width = Math.floor(w * pr);
+    this.canvas.height = Math.floor(h * pr);
     this.invalidate();
   }
 
@@ -224,19 +313,32 @@ export class Stage {
   renderNow(): void {
     if (this.lost || this.disposed || !this.scene) return;
     const t0 = performance.now();
-    this.scene.render(this.renderer, this.width, this.height);
+    this.draw();
+    this.picture.drawImage(this.gl.canvas, 0, this.gl.canvas.height - this.canvas.height, this.canvas.width, this.canvas.height, 0, 0, this.canvas.width, this.canvas.height);
     this.timings[this.timingCount % TIMING_WINDOW] = performance.now() - t0;
     this.timingCount++;
+  }
+
+  /** Renders the scene into the bottom-left w × h corner of the shared buffer, as into a canvas of that size. */
+  private draw(): void {
+    const r = this.renderer;
+    this.gl.fit(this.width, this.height);
+    r.setRenderTarget(null);
+    r.setScissorTest(false);
+    r.setViewport(0, 0, this.width, this.height);
+    r.setScissor(0, 0, this.width, this.height);
+    this.scene!.render(r, this.width, this.height);
   }
 
   /** Renders, then reads the pixels back and hashes them (FNV-1a). */
   snapshot(): Snapshot {
     this.renderNow();
+    // The corner just drawn, bottom row first (as readPixels of a canvas of the figure's own).
     const gl = this.renderer.getContext();
-    const w = gl.drawingBufferWidth;
-    const h = gl.drawingBufferHeight;
+    const w = this.canvas.width;
+    const h = this.canvas.height;
     const px = new Uint8Array(w * h * 4);
-    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    if (!this.lost && this.scene) gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
     let hash = 0x811c9dc5;
     let differ = 0;
     const r0 = px[0], g0 = px[1], b0 = px[2];
@@ -271,7 +373,10 @@ export class Stage {
     };
   }
 
-  /** Disposes the scene, checks that its GPU memory went back to zero, and frees the context. */
+  /**
+   * Disposes the scene and frees the canvas. The context stays for the next
+   * figure; when no stage uses it any more its GPU memory must be back to zero.
+   */
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
@@ -279,14 +384,15 @@ export class Stage {
     this.resizeObserver.disconnect();
     this.scene?.dispose();
     this.scene = null;
-    const mem = this.renderer.info.memory;
-    stageStats.leakedGeometries += mem.geometries;
-    stageStats.leakedTextures += mem.textures;
+    this.gl.stages.delete(this);
+    if (this.gl.stages.size === 0) {
+      const mem = this.renderer.info.memory;
+      stageStats.leakedGeometries += mem.geometries;
+      stageStats.leakedTextures += mem.textures;
+    }
     for (const c of this.cleanups.splice(0)) c();
-    this.renderer.dispose();
-    // Without this the browser keeps the context until garbage collection and
-    // warns "Too many active WebGL contexts" after a few remounts.
-    this.renderer.forceContextLoss();
+    // Free the picture's memory now rather than at garbage collection.
+    this.canvas.width = this.canvas.height = 0;
     this.canvas.remove();
     stageStats.active--;
     stageStats.disposed++;

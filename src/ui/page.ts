@@ -4,7 +4,7 @@
  * URL in step, and exposes the test hook window.__lesson.
  */
 import { Clock, clock as pageClock, flushRenders } from '../render/loop';
-import { Stage, stageStats, WebGL2Unavailable, type Scene, type Snapshot, type StageInfo, type StageInput } from '../render/stage';
+import { SharedGL, Stage, stageStats, WebGL2Unavailable, type Scene, type Snapshot, type StageInfo, type StageInput } from '../render/stage';
 import { createControl, el, type Control } from './controls';
 import { embedFrameHeight, embedSnippet, embedValues, isEmbed, postHeightToParent } from './embed';
 import type { ClockDef, FigureDef, LessonDef } from './lesson';
@@ -15,11 +15,12 @@ import { enhanceQuestions } from './questions';
 
 /** The URL is rewritten at most this often (also while a figure plays). */
 const URL_INTERVAL_MS = 250;
-/** A figure mounts (context, shaders) when it comes this close to the viewport. */
+/** A figure mounts (canvas, scene, shaders) when it comes this close to the viewport. */
 const MOUNT_MARGIN = '75% 0px';
 /**
- * Live WebGL contexts the page keeps at most (browsers keep about 16): past
- * it, figures far from the viewport unmount and mount again when they return.
+ * Live stages the page keeps at most (they share one WebGL context, but each
+ * scene holds GPU memory): past it, figures far from the viewport unmount and
+ * mount again when they return.
  */
 const MAX_LIVE_STAGES = 8;
 
@@ -79,8 +80,11 @@ export interface LessonHook {
   frame(): Promise<void>;
   /** Renders and hashes the figures (all mounted ones, or those named). */
   snapshot(ids?: string[]): Record<string, Snapshot>;
-  info(): { figures: Record<string, StageInfo>; stats: typeof stageStats; playing: boolean; webgl2: boolean };
+  /** `contexts`: the WebGL contexts the figures hold (all of them share one). */
+  info(): { figures: Record<string, StageInfo>; stats: typeof stageStats; playing: boolean; webgl2: boolean; contexts: number };
   remount(): Promise<void>;
+  /** Loses (true) or restores (false) the figures' WebGL context, as a GPU reset would. */
+  loseContext(lose: boolean): void;
 }
 
 declare global {
@@ -546,7 +550,7 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
       } catch (e) {
         if (f.generation !== generation) return;
         console.error(e);
-        // No half-built figure: free the context and say what went wrong where the figure was.
+        // No half-built figure: free the stage and say what went wrong where the figure was.
         stage.dispose();
         f.stage = null;
         f.root.classList.remove('figure-loading');
@@ -724,8 +728,9 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     info() {
       const out: Record<string, StageInfo> = {};
       for (const f of figures) if (f.stage) out[f.id] = f.stage.info();
-      return { figures: out, stats: { ...stageStats }, playing: [...bindings].some((b) => b.clock.playing), webgl2 };
+      return { figures: out, stats: { ...stageStats }, playing: [...bindings].some((b) => b.clock.playing), webgl2, contexts: SharedGL.contexts() };
     },
+    loseContext: (lose) => SharedGL.simulateLoss(lose),
     async remount() {
       for (const f of figures) unmountFigure(f);
       await nextFrame();
