@@ -217,7 +217,20 @@ for (const lesson of lessons) {
       });
 
       // Last: it changes the state.
+      const atDefault = await hashes(page);
       await test.step('keyboard only: Tab reaches every control, arrow keys change them', () => keyboardCheck(page));
+
+      await test.step('Reset brings every figure back to its default picture, a turned 3D view included', async () => {
+        // Arrow keys on every canvas that takes them: a 3D view turns, a selected key moves.
+        const canvases = page.locator('figure[data-figure] [data-stage] canvas[tabindex="0"]');
+        for (let i = 0; i < (await canvases.count()); i++) {
+          await canvases.nth(i).focus();
+          await page.keyboard.press('ArrowLeft');
+        }
+        await page.locator('figure[data-figure] .figure-toolbar button', { hasText: 'Reset' }).first().click();
+        await frame(page);
+        expect(await hashes(page), 'pixels after Reset').toEqual(atDefault);
+      });
 
       await test.step('ids are unique on the page (a label must point at its own control)', async () => {
         const dupes = await page.evaluate(() => {

@@ -43,6 +43,15 @@ export function enableOrbit(stage: Stage, views: View3D[], onChange: () => void)
   let touch = false;
   let lastX = 0, lastY = 0;
   stage.declareInput({ orbit: true, keys: ORBIT_KEYS });
+  // Reset puts the camera back too: the view a link opens with.
+  const start = views.map((v) => [v.azimuth, v.elevation]);
+  stage.onReset(() => {
+    views.forEach((v, i) => {
+      [v.azimuth, v.elevation] = start[i];
+      v.placeCamera();
+    });
+    onChange();
+  });
   stage.listen(canvas, 'pointerdown', (e) => {
     const r = canvas.getBoundingClientRect();
     const x = e.clientX - r.left, y = e.clientY - r.top;

@@ -176,6 +176,7 @@ export class Stage {
   private readonly timings = new Float64Array(TIMING_WINDOW);
   private timingCount = 0;
   private readonly cleanups: (() => void)[] = [];
+  private readonly resetters: (() => void)[] = [];
   private disposed = false;
   /** False while the figure is scrolled out of view: renders wait until it is back. */
   private visible = true;
@@ -267,6 +268,17 @@ export class Stage {
     if (patch.orbit) this.input.orbit = true;
     if (patch.keys && !this.input.keys.includes(patch.keys)) this.input.keys.push(patch.keys);
     this.onInputChange?.(this.input);
+  }
+
+  /** Registers what Reset must undo beyond the parameters (a 3D view's camera); kit gestures call it. */
+  onReset(restore: () => void): void {
+    this.resetters.push(restore);
+  }
+
+  /** The page's Reset: every view back where it started, then a redraw. */
+  resetView(): void {
+    for (const r of this.resetters) r();
+    this.invalidate();
   }
 
   /** A polite screen-reader message (after a keyboard edit); silent unless the page listens. */

@@ -263,6 +263,7 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     reset.addEventListener('click', () => {
       const d = defaults(schema) as Record<string, unknown>;
       for (const k of Object.keys(schema)) setParam(k, d[k], 'reset');
+      for (const f of figures) f.stage?.resetView();
     });
     bar.append(reset);
     const copyStatus = el('span', { class: 'copy-status', role: 'status', 'aria-live': 'polite' });
