@@ -24,7 +24,7 @@ const FRAME = [-1, -1, 1, -1, 1, 1, -1, 1, -1, -1];
 export function createKeyframeScene(ctx: SceneContext<P>) {
   return figureScene(ctx, ({ stage, labels, setParams, redraw }) => {
     const space = new View2D(-1.1, 1.1, -1.1, 1.1, palette.background);
-    const timeline = new View2D(-0.06, 1.06, -0.5, 0.5, 0xefede6, 'width');
+    const timeline = new View2D(-0.06, 1.06, -0.5, 0.5, palette.chartPanel, 'width');
 
     const frame = new Stroke(5, palette.grid, 1.5, -0.5);
     const path = new Stroke(MAX_KEYS, palette.muted, 3, 0);

@@ -12,7 +12,7 @@ export const COMPONENT_COLORS = [palette.vermillion, palette.green, palette.blue
 
 /** Two views of the same camera pose side by side, the right one on a tinted background. */
 export function viewPair(distance: number): [View3D, View3D] {
-  return [new View3D(0.65, 0.4, distance), new View3D(0.65, 0.4, distance, 0xf1f0ea)];
+  return [new View3D(0.65, 0.4, distance), new View3D(0.65, 0.4, distance, palette.panel)];
 }
 
 /**
@@ -21,7 +21,7 @@ export function viewPair(distance: number): [View3D, View3D] {
  */
 export function pairOverChart(distance: number, top: number) {
   const views = viewPair(distance);
-  const chart = new View2D(0, 1, 0, 1, 0xefede6, 'pixels');
+  const chart = new View2D(0, 1, 0, 1, palette.chartPanel, 'pixels');
   return {
     views,
     chart,

@@ -26,7 +26,7 @@ const TITLES = ['exact: rotate by rate × t', 'q ← q + ½ ω q dt', 'the same,
 
 export function createSpinScene(ctx: SceneContext<Params>): Scene<Params> {
   return figureScene(ctx, (kit) => {
-    const views = TITLES.map((_, i) => new View3D(0.5, 0.3, 6, i === 0 ? palette.background : 0xf1f0ea));
+    const views = TITLES.map((_, i) => new View3D(0.5, 0.3, 6, i === 0 ? palette.background : palette.panel));
     const objects = views.map(() => orientationMarker(0.8));
     const axes = views.map(() => new Arrow(palette.purple, 0.02));
     views.forEach((v, i) => {

@@ -21,11 +21,11 @@ export const METHOD_COLOR: Readonly<Record<InterpolationMethod, number>> = {
   slerp: palette.blue,
 };
 
-/** Very light tints of the method colours, for the backgrounds of the 3D views. */
+/** Faint tints of the method colours, for the backgrounds of the 3D views. */
 export const METHOD_TINT: Readonly<Record<InterpolationMethod, number>> = {
-  lerp: 0xfbf1ea,
-  nlerp: 0xeaf5f0,
-  slerp: 0xeaf1f7,
+  lerp: palette.tintVermillion,
+  nlerp: palette.tintGreen,
+  slerp: palette.tintBlue,
 };
 
 export const START_OPTIONS = {

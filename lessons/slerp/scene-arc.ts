@@ -43,7 +43,7 @@ export function createArcScene(ctx: SceneContext<Params>) {
     const radiusB = new Stroke(2, palette.grid, 1.5, -0.35);
     const wedge = new Stroke(WEDGE, palette.muted, 1.5, -0.3);
     const rays: Stroke[] = [];
-    for (let k = 0; k < SAMPLES; k++) rays.push(new Stroke(2, 0xcfe3da, 1, -0.25));
+    for (let k = 0; k < SAMPLES; k++) rays.push(new Stroke(2, palette.faintGreen, 1, -0.25));
     const ray = new Stroke(2, palette.green, 1.5, -0.2);
     const arc = new Stroke(ARC, palette.blue, 3.5, -0.15);
     const chord = new Stroke(2, palette.vermillion, 2.5, -0.1);

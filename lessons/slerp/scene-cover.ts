@@ -30,7 +30,7 @@ export function createCoverScene(ctx: SceneContext<Params>) {
     const plane = new View2D(-1.3, 1.3, -1.3, 1.3, palette.background);
     const circle = new Stroke(CIRCLE, palette.grid, 1.5, -0.4);
     // With the shortest-path check, slerp's target always lies in this half: q0·q ≥ 0.
-    const half = new Stroke(HALF, 0xd3e4f1, 12, -0.45);
+    const half = new Stroke(HALF, palette.faintBlue, 12, -0.45);
     const diameter = new Stroke(2, palette.grid, 1.5, -0.35);
     const other = new Stroke(ARC, palette.purple, 2, -0.2);
     const taken = new Stroke(ARC, palette.blue, 4, -0.1);

@@ -19,6 +19,19 @@ export const lightPalette = {
   purple: 0xcc79a7,
   sky: 0x56b4e9,
   yellow: 0xf0e442,
+  // Backgrounds set apart from `background`: a second view beside the first, a chart strip under views.
+  panel: 0xf1f0ea,
+  chartPanel: 0xefede6,
+  // View backgrounds tinted with a hue, so a view names its method by colour.
+  tintVermillion: 0xfbf1ea,
+  tintGreen: 0xeaf5f0,
+  tintBlue: 0xeaf1f7,
+  // Faint strokes in a hue: guides behind the lines, as faint as the grid.
+  faintGreen: 0xcfe3da,
+  faintBlue: 0xd3e4f1,
+  // Plots (src/ui/plots.ts): axes with their tick labels, and grid lines.
+  plotAxis: 0x3b3932,
+  plotGrid: 0xe5e3dd,
 } as const;
 
 export type Palette = { readonly [K in keyof typeof lightPalette]: number };
@@ -36,6 +49,15 @@ export const darkPalette: Palette = {
   purple: 0xd98cb8,
   sky: 0x7cc6f0,
   yellow: 0xf0e442,
+  panel: 0x272623,
+  chartPanel: 0x2a2925,
+  tintVermillion: 0x2c221c,
+  tintGreen: 0x1c2a24,
+  tintBlue: 0x1c2530,
+  faintGreen: 0x2a463a,
+  faintBlue: 0x293f54,
+  plotAxis: 0xd6d2c8,
+  plotGrid: 0x33312d,
 };
 
 /** The reader's theme when this module loaded: dark where the system prefers it (never in Node). */

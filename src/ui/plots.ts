@@ -7,6 +7,7 @@ import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import type { PlotData, PlotDef } from './lesson';
 import { el } from './controls';
+import { css, palette } from '../render/theme';
 
 export interface LivePlot<P> {
   element: HTMLElement;
@@ -16,6 +17,10 @@ export interface LivePlot<P> {
 }
 
 const TABLE_ROWS = 11;
+/** The plot card is the figure background in the dark theme (site.css), so its ink follows the palette. */
+const CURSOR = css(palette.ink);
+const AXIS_INK = css(palette.plotAxis);
+const GRID = css(palette.plotGrid);
 
 function fmt(x: number): string {
   if (!Number.isFinite(x)) return '–';
@@ -45,7 +50,7 @@ export function createPlot<P>(def: PlotDef<P>, params: Readonly<P>): LivePlot<P>
         const x = Math.round(u.valToPos(cursorX, 'x', true));
         const ctx = u.ctx;
         ctx.save();
-        ctx.strokeStyle = '#23211d';
+        ctx.strokeStyle = CURSOR;
         ctx.lineWidth = 1.5 * devicePixelRatio;
         ctx.setLineDash([4 * devicePixelRatio, 3 * devicePixelRatio]);
         ctx.beginPath();
@@ -75,8 +80,8 @@ export function createPlot<P>(def: PlotDef<P>, params: Readonly<P>): LivePlot<P>
       },
     },
     axes: [
-      { label: axisLabel(def.x), stroke: '#3b3932', grid: { stroke: '#e5e3dd' } },
-      { label: axisLabel(def.y), stroke: '#3b3932', grid: { stroke: '#e5e3dd' } },
+      { label: axisLabel(def.x), stroke: AXIS_INK, grid: { stroke: GRID } },
+      { label: axisLabel(def.y), stroke: AXIS_INK, grid: { stroke: GRID } },
     ],
     series: [
       { label: def.x.label },

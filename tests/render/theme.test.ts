@@ -2,6 +2,10 @@ import { describe, expect, it } from 'vitest';
 import { contrast, css, darkPalette, lightPalette, palette, theme } from '../../src/render/theme';
 
 const keys = Object.keys(lightPalette) as (keyof typeof lightPalette)[];
+/** Colours that are backgrounds of a view (the scenes draw the other colours on them). */
+const panels = ['panel', 'chartPanel', 'tintVermillion', 'tintGreen', 'tintBlue'] as const;
+const faint = ['grid', 'faintGreen', 'faintBlue', 'plotGrid'] as const;
+const drawn = ['ink', 'muted', 'axis', 'blue', 'orange', 'green', 'vermillion', 'purple', 'sky', 'yellow'] as const;
 
 describe('figure themes', () => {
   it('the dark palette names the same colours as the light one', () => {
@@ -15,6 +19,21 @@ describe('figure themes', () => {
       else expect(dark, k).toBeGreaterThanOrEqual(light);
     }
     expect(contrast(darkPalette.ink, darkPalette.background)).toBeGreaterThanOrEqual(7);
+  });
+  it('faint strokes and the plot grid stay faint in both themes', () => {
+    for (const p of [lightPalette, darkPalette])
+      for (const k of faint) expect(contrast(p[k], p.background), k).toBeLessThan(2);
+  });
+  it('panels stay backgrounds: barely set apart from the background, and everything drawn on them keeps its contrast', () => {
+    for (const bg of panels) {
+      for (const p of [lightPalette, darkPalette]) expect(contrast(p[bg], p.background), bg).toBeLessThan(1.25);
+      for (const k of drawn) {
+        const light = contrast(lightPalette[k], lightPalette[bg]);
+        const dark = contrast(darkPalette[k], darkPalette[bg]);
+        // Ink may lose a little on a dark panel but stays above AAA text contrast.
+        expect(dark, `${k} on ${bg}`).toBeGreaterThanOrEqual(k === 'ink' ? Math.min(light, 7) : light);
+      }
+    }
   });
   it('contrast follows WCAG: black on white is 21, a colour on itself 1, symmetric', () => {
     expect(contrast(0x000000, 0xffffff)).toBeCloseTo(21, 6);
