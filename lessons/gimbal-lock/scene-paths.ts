@@ -208,6 +208,9 @@ function makePanel(method: Method): Panel {
   const ownFinColor = method === 'euler' ? EULER_FIN : SLERP_FIN;
   const otherFinColor = method === 'euler' ? SLERP_FIN : EULER_FIN;
   const view = new View3D(0.55, 0.45, 5.6);
+  // The whole guide sphere in view whatever the panel's shape (narrow in an embed or on a phone),
+  // so the start and end balls on it are never cut off.
+  view.fitRadius = SPHERE + 0.1;
   const object = orientationMarker(OBJECT_SCALE);
   const ownTrace = new Trace(SAMPLES, own);
   const otherTrace = new Trace(SAMPLES, other, 0.45);
