@@ -36,6 +36,8 @@ export default defineConfig({
     viewport: { width: 1280, height: 800 },
     // Figures start paused, so pixels are deterministic.
     reducedMotion: 'reduce',
+    // No offline worker (src/sw) in fresh contexts: it would cost every test an install; e2e/offline.spec.ts allows it.
+    serviceWorkers: 'block',
     launchOptions: { executablePath, args: [...CHROMIUM_ARGS] },
     trace: 'off',
     screenshot: 'only-on-failure',

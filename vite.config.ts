@@ -1,5 +1,6 @@
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
+import { offlinePlugin } from './src/build/offline.ts';
 import { lessonsPlugin } from './src/build/plugin.ts';
 
 const root = fileURLToPath(new URL('.', import.meta.url));
@@ -9,7 +10,7 @@ export default defineConfig({
   base: './',
   root,
   publicDir: 'public',
-  plugins: [lessonsPlugin(root)],
+  plugins: [lessonsPlugin(root), offlinePlugin(root)],
   build: {
     outDir: 'dist',
     emptyOutDir: true,

@@ -100,6 +100,12 @@ test.describe('site', () => {
     const base = new URL('./', page.url()).href;
     expect(links.map((l) => l.href)).toEqual(lessons.map((l) => new URL(l.path, base).href));
     lessons.forEach((l, i) => expect(links[i].text).toContain(l.title));
+    // The footer's licence link leads to the licence's text, served with the site.
+    const licence = await page.locator('.site-footer a[href$="LICENSE.txt"]').getAttribute('href');
+    expect(licence, 'a licence link in the footer').toBeTruthy();
+    const res = await page.request.get(new URL(licence!, page.url()).href);
+    expect(res.status(), 'LICENSE.txt').toBe(200);
+    expect(await res.text()).toContain('MIT License');
     await axe(page, 'the home page');
   });
 

@@ -36,6 +36,8 @@ const allowed: Record<string, (layer: string) => boolean> = {
   'src/render': (l) => ['src/core', 'src/render', 'three'].includes(l),
   'src/ui': (l) => ['src/core', 'src/render', 'src/ui', 'three', 'uplot'].includes(l),
   lessons: (l) => ['src/core', 'src/render', 'src/ui', 'lessons', 'three'].includes(l),
+  // The service worker runs in its own global scope: it may use only itself.
+  'src/sw': (l) => l === 'src/sw',
 };
 
 describe('layers only import downward', () => {

@@ -34,12 +34,16 @@ export function readingMinutes(words: number): number {
   return Math.max(1, Math.ceil(words / WORDS_PER_MINUTE));
 }
 
-/** Reads the repository URL and licence from package.json; only an http(s) repository URL is linked. */
-export function siteInfo(root: string): SiteInfo {
+/**
+ * Reads the repository URL and licence from package.json; COURSE_REPO_URL (set
+ * where the site is deployed) names the repository when package.json does not.
+ * Only an http(s) repository URL is linked.
+ */
+export function siteInfo(root: string, repoUrl = process.env.COURSE_REPO_URL): SiteInfo {
   const file = join(root, 'package.json');
   if (!existsSync(file)) return {};
   const pkg = JSON.parse(readFileSync(file, 'utf8')) as { repository?: string | { url?: string }; license?: string };
-  const raw = typeof pkg.repository === 'string' ? pkg.repository : pkg.repository?.url;
+  const raw = repoUrl || (typeof pkg.repository === 'string' ? pkg.repository : pkg.repository?.url);
   const url = raw?.replace(/^git\+/, '').replace(/\.git$/, '');
   const license = pkg.license && pkg.license !== 'UNLICENSED' ? pkg.license : undefined;
   return { repository: url && /^https?:\/\//.test(url) ? url : undefined, license };
@@ -118,7 +122,11 @@ export const escapeHtml = (s: string) =>
 /** The dev server injects styles inline for hot reload, so only built pages carry the CSP. */
 let withCsp = true;
 
-function head(title: string, description: string, extra = ''): string {
+/** Theme colour of the manifest and the browser's toolbar: the header's --panel in site.css. */
+export const THEME_COLOR = '#f3f1ea';
+
+/** `root`: the site root relative to the page ('./' for the home page), where the manifest lives. */
+function head(title: string, description: string, extra = '', root = './'): string {
   return `<!doctype html>
 <html lang="en">
 <head>
@@ -128,6 +136,8 @@ ${withCsp ? `<meta http-equiv="Content-Security-Policy" content="${CSP}">` : ''}
 <title>${escapeHtml(title)}</title>
 <meta name="description" content="${escapeHtml(description)}">
 <link rel="icon" href="data:,">
+<link vite-ignore rel="manifest" href="${root}manifest.webmanifest">
+<meta name="theme-color" content="${THEME_COLOR}">
 <link rel="stylesheet" href="/src/ui/site.css">
 ${extra}</head>`;
 }
@@ -151,10 +161,11 @@ function header(homeHref: string, lessons: LessonMeta[], current?: LessonMeta): 
 <span class="site-tagline">how computer animation works, with the real algorithms</span>${menu}</header>`;
 }
 
-export function footer(site: SiteInfo): string {
+/** `root`: the site root relative to the page, where the build puts LICENSE.txt. */
+export function footer(site: SiteInfo, root = './'): string {
   const links = [
     site.repository ? `<a href="${escapeHtml(site.repository)}">The source code</a>` : '',
-    site.license ? `Licence: ${escapeHtml(site.license)}${site.repository ? ` (see LICENSE in the repository)` : ''}.` : '',
+    site.license ? `Licence: <a href="${root}LICENSE.txt">${escapeHtml(site.license)}</a>` : '',
   ].filter(Boolean);
   return `<footer class="site-footer"><p>Basic Animation is an open-source course. Every figure runs the tested code it shows; every state is a link you can share.</p>${
     links.length ? `\n<p class="site-source">${links.join(' · ')}</p>` : ''
@@ -214,7 +225,9 @@ ${cards}
 ${footer(site)}
 <script type="module">
 import { showProgressOnCards } from '/src/ui/progress.ts';
+import { registerOffline } from '/src/ui/offline.ts';
 showProgressOnCards(document);
+registerOffline();
 </script>
 </body>
 </html>
@@ -257,6 +270,7 @@ ${next ? `<a rel="next" href="../${next.slug}/"><span>Next</span> ${escapeHtml(n
       rendered.figures
         .map((f) => `<link vite-ignore rel="alternate" type="application/json+oembed" href="./oembed/${f}.json" title="${escapeHtml(lesson.title)}: figure ${f}">\n`)
         .join(''),
+    '../../',
   )}
 <body class="lesson-page">
 ${header('../../', lessons, lesson)}
@@ -273,13 +287,15 @@ ${rendered.html}
 </article>
 ${pager}
 </main>
-${footer(site)}
+${footer(site, '../../')}
 <script type="module">
 import lesson from './lesson.ts';
 import { mountLessonPage } from '/src/ui/page.ts';
 import { preparePrint } from '/src/ui/print.ts';
+import { registerOffline } from '/src/ui/offline.ts';
 mountLessonPage(lesson);
 preparePrint(document);
+registerOffline();
 </script>
 </body>
 </html>
@@ -394,7 +410,7 @@ export function writeKitPages(root: string, csp = true): Record<string, string> 
     const file = join(dir, `${m[1]}.html`);
     writeFileSync(
       file,
-      `${head(`Kit test: ${m[1]} · ${SITE_TITLE}`, `Test page of the figure kit: ${m[1]}`)}
+      `${head(`Kit test: ${m[1]} · ${SITE_TITLE}`, `Test page of the figure kit: ${m[1]}`, '', '../../')}
 <body class="kit-page">
 <main id="main" data-kit="${m[1]}"><h1>Kit test: ${escapeHtml(m[1])}</h1></main>
 <script type="module" src="./${entry}"></script>

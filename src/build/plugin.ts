@@ -4,7 +4,8 @@
  * dev, puts the CSP on built pages, and emits the oEmbed documents (each
  * lesson's oembed.json and one per figure, lessons/<slug>/oembed/<figure>.json).
  */
-import { relative } from 'node:path';
+import { existsSync, readFileSync } from 'node:fs';
+import { join, relative } from 'node:path';
 import type { Plugin } from 'vite';
 import { writeKitPages, writePages } from './pages.ts';
 
@@ -42,6 +43,9 @@ export function lessonsPlugin(root: string): Plugin {
       for (const [fileName, source] of Object.entries(oembeds)) {
         this.emitFile({ type: 'asset', fileName, source });
       }
+      // The footer links the licence; the site carries its text, wherever it is hosted.
+      const license = join(root, 'LICENSE');
+      if (existsSync(license)) this.emitFile({ type: 'asset', fileName: 'LICENSE.txt', source: readFileSync(license, 'utf8') });
     },
   };
 }

@@ -122,15 +122,17 @@ describe('lesson menu, pager and reading time', () => {
 
 describe('footer', () => {
   it('links the repository and names the licence only when package.json gives them', () => {
-    expect(siteInfo(course({}, { repository: { url: 'git+https://example.org/o/r.git' }, license: 'MIT' }))).toEqual({
+    expect(siteInfo(course({}, { repository: { url: 'git+https://example.org/o/r.git' }, license: 'MIT' }), '')).toEqual({
       repository: 'https://example.org/o/r',
       license: 'MIT',
     });
-    expect(siteInfo(course({}, { repository: 'github:o/r', license: 'UNLICENSED' }))).toEqual({ repository: undefined, license: undefined });
+    expect(siteInfo(course({}, { repository: 'github:o/r', license: 'UNLICENSED' }), '')).toEqual({ repository: undefined, license: undefined });
+    // Where the site is deployed, COURSE_REPO_URL names the repository.
+    expect(siteInfo(course({}, { license: 'MIT' }), 'https://example.org/deployed/r.git').repository).toBe('https://example.org/deployed/r');
     expect(footer({})).not.toContain('<a ');
-    const f = footer({ repository: 'https://example.org/o/r', license: 'MIT' });
+    const f = footer({ repository: 'https://example.org/o/r', license: 'MIT' }, '../../');
     expect(f).toContain('<a href="https://example.org/o/r">The source code</a>');
-    expect(f).toContain('Licence: MIT');
+    expect(f).toContain('Licence: <a href="../../LICENSE.txt">MIT</a>');
   });
   it("this repository's footer links nothing made up", () => {
     const info = siteInfo(repo);

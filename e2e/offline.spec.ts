@@ -1,0 +1,67 @@
+/**
+ * Offline reading (src/sw/sw.ts, src/ui/offline.ts): a lesson read once, and
+ * the home page, load and work with the network gone; a lesson never read
+ * shows the worker's offline page. The only spec that lets the worker run
+ * (playwright.config.ts blocks it everywhere else).
+ */
+import type { Page } from '@playwright/test';
+import { expect, frame, openLesson, reveal, test } from './helpers';
+import { lessons } from './lessons';
+
+test.use({ serviceWorkers: 'allow' });
+
+/** Waits until a worker controls the page and its cache holds the page and every same-origin resource it loaded. */
+async function keptOffline(page: Page): Promise<void> {
+  await page.evaluate(async () => {
+    const t0 = performance.now();
+    let missing: string[] = [];
+    while (performance.now() - t0 < 10_000) {
+      if (navigator.serviceWorker.controller) {
+        const urls = [location.origin + location.pathname, ...performance.getEntriesByType('resource').map((e) => e.name)];
+        const own = urls.filter((u) => new URL(u).origin === location.origin);
+        missing = (await Promise.all(own.map(async (u) => ((await caches.match(u)) ? '' : u)))).filter(Boolean);
+        if (!missing.length) return;
+      }
+      await new Promise((r) => setTimeout(r, 50));
+    }
+    throw new Error(`not kept for offline reading: ${navigator.serviceWorker.controller ? missing.join(', ') : 'no worker controls the page'}`);
+  });
+}
+
+test('the service worker serves a visited lesson offline', async ({ page, context }) => {
+  const [read, unread] = lessons;
+  // The first visit loads before the worker controls it; the worker keeps what the page reports.
+  // Its query is state: the copy kept without it serves the plain URL offline.
+  await openLesson(page, `${read.path}?embed=0`, { reveal: false });
+  await keptOffline(page);
+  await page.goto('./');
+  await keptOffline(page);
+  // The browser's own reading of the manifest (under manifest-src, from the page's link).
+  const app = await (await context.newCDPSession(page)).send('Page.getAppManifest');
+  expect(app.errors).toEqual([]);
+  expect(JSON.parse(app.data ?? '{}')).toMatchObject({ start_url: './', scope: './', display: 'standalone' });
+
+  await context.setOffline(true);
+  await openLesson(page, read.path, { reveal: false });
+  await reveal(page, read.figures[0]);
+  const snap = await page.evaluate((id) => window.__lesson!.snapshot([id])[id], read.figures[0]);
+  expect(snap.hash).not.toBe('');
+  expect(snap.nonBackground).toBeGreaterThan(0.01);
+  // A control still drives its figure: a slider moved by an input event changes the parameter and the pixels.
+  const slider = page.locator(`figure[data-figure="${read.figures[0]}"] input[type="range"][data-param]`).first();
+  const key = (await slider.getAttribute('data-param'))!;
+  const before = await page.evaluate((k) => window.__lesson!.params[k], key);
+  await slider.evaluate((el: HTMLInputElement) => {
+    el.value = el.value === el.max ? el.min : el.max;
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  await expect.poll(() => page.evaluate((k) => window.__lesson!.params[k], key)).not.toBe(before);
+  await frame(page);
+  expect(await page.evaluate((id) => window.__lesson!.snapshot([id])[id].hash, read.figures[0])).not.toBe(snap.hash);
+
+  await page.goto('./');
+  await expect(page.locator('.lesson-card')).toHaveCount(lessons.length);
+  await page.goto(unread.path);
+  await expect(page.getByRole('heading', { name: 'You are offline' })).toBeVisible();
+  await expect(page.getByRole('link', { name: 'the course home' })).toHaveAttribute('href', new URL('../../', page.url()).href);
+});
