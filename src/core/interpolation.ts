@@ -270,8 +270,11 @@ export function bezier<T extends OutArray>(out: T, points: ArrayLike<number>, st
   // order, so every path gives the same bits. The checks are pointCount's.
   if (stride >= 1 && stride % 1 === 0) {
     if (points instanceof Float64Array && out instanceof Float64Array) {
+      // A 3D cubic, the common case, unrolled: no loop over components (parity with three.js's getPoint).
+      if (stride === 3 && points.length === 12) return deCasteljau3xyzF64(out, points, t) as T;
       if (Math.floor(points.length / stride) === 4) return deCasteljau3F64(out, points, stride, t) as T;
     } else if (Array.isArray(points) && Array.isArray(out)) {
+      if (stride === 3 && points.length === 12) return deCasteljau3xyzArray(out, points, t) as T;
       if (Math.floor(points.length / stride) === 4) return deCasteljau3Array(out, points, stride, t) as T;
     }
   }
@@ -343,6 +346,39 @@ function deCasteljau3<T extends OutArray>(out: T, points: ArrayLike<number>, str
     const bc = u * b + t * c;
     out[k] = u * ab + t * bc; // level 3
   }
+  return out;
+}
+
+/** One component of a cubic: the lerps of {@link deCasteljau3}, in its order (the same bits). */
+function cubicComponent(u: number, t: number, v0: number, v1: number, v2: number, v3: number): number {
+  const a = u * v0 + t * v1; // level 1
+  const b = u * v1 + t * v2;
+  const c = u * v2 + t * v3;
+  return u * (u * a + t * b) + t * (u * b + t * c); // levels 2 and 3
+}
+
+/** A cubic of 3D points (stride 3, 12 numbers) in a Float64Array, unrolled. */
+function deCasteljau3xyzF64(out: Float64Array, p: Float64Array, t: number): Float64Array {
+  const u = 1 - t;
+  const x = cubicComponent(u, t, p[0], p[3], p[6], p[9]);
+  const y = cubicComponent(u, t, p[1], p[4], p[7], p[10]);
+  const z = cubicComponent(u, t, p[2], p[5], p[8], p[11]);
+  // All reads before the writes: out may alias the points.
+  out[0] = x;
+  out[1] = y;
+  out[2] = z;
+  return out;
+}
+
+/** {@link deCasteljau3xyzF64} for plain arrays. */
+function deCasteljau3xyzArray(out: number[], p: readonly number[], t: number): number[] {
+  const u = 1 - t;
+  const x = cubicComponent(u, t, p[0], p[3], p[6], p[9]);
+  const y = cubicComponent(u, t, p[1], p[4], p[7], p[10]);
+  const z = cubicComponent(u, t, p[2], p[5], p[8], p[11]);
+  out[0] = x;
+  out[1] = y;
+  out[2] = z;
   return out;
 }
 
