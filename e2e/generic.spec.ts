@@ -238,6 +238,26 @@ for (const lesson of lessons) {
         expect(await hashes(page), 'pixels after Reset').toEqual(atDefault);
       });
 
+      await test.step('Read the code: each listing opens at its named function, and the whole file is one link away', async () => {
+        const listings = await page.evaluate(() =>
+          [...document.querySelectorAll<HTMLDetailsElement>('figure[data-figure] details.source-view')].map((d) => {
+            const code = d.querySelector('pre')?.textContent ?? '';
+            // The declaration: the first line after the doc comment that is not a comment.
+            const decl = code.split('\n').find((l) => l.trim() && !/^\s*(\/\*\*|\*|\/\/)/.test(l)) ?? '';
+            return { name: d.querySelector('summary code')?.textContent ?? '', decl, first: code.split('\n')[0], whole: d.querySelector<HTMLAnchorElement>('.source-whole a')?.href ?? '' };
+          }),
+        );
+        expect(listings.length, 'figures with "Read the code"').toBeGreaterThan(0);
+        for (const l of listings) {
+          // A shader listed whole is named by its file; anything else opens at its declaration.
+          if (!/\.glsl$/.test(l.name)) expect(l.decl, `"${l.name}" opens at its declaration`).toMatch(new RegExp(`\\b${l.name}\\b`));
+          expect(l.whole, `"${l.name}": a link to the whole file`).toMatch(/\/source\/.+\.txt$/);
+        }
+        const res = await page.request.get(listings[0].whole);
+        expect(res.status(), listings[0].whole).toBe(200);
+        expect(await res.text(), 'the whole file holds the listing').toContain(listings[0].first);
+      });
+
       await test.step('ids are unique on the page (a label must point at its own control)', async () => {
         const dupes = await page.evaluate(() => {
           const seen = new Map<string, number>();

@@ -38,6 +38,13 @@ export interface RenderedLesson {
   headings: Heading[];
   /** Words a reader reads: prose, captions and questions, without math and code listings. */
   words: number;
+  /** Files the listings cut from (paths from the root): the site carries each whole, see {@link wholeFilePath}. */
+  sourceFiles: string[];
+}
+
+/** Where the site keeps the whole text of a listed file, from the site root: "Open the whole file". */
+export function wholeFilePath(file: string): string {
+  return `source/${file}.txt`;
 }
 
 export interface Heading {
@@ -180,6 +187,7 @@ export function renderLessonBody(body: string, ctx: RenderContext): RenderedLess
   const lines = body.split(/\r?\n/);
   const out: string[] = [];
   const figures: string[] = [];
+  const sourceFiles = new Set<string>();
   let questions = 0;
   let prose: string[] = [];
   const env: HeadingEnv = { headings: [], ids: new Set() };
@@ -205,7 +213,7 @@ export function renderLessonBody(body: string, ctx: RenderContext): RenderedLess
       if (!/^[a-z][a-z0-9-]*$/.test(id)) throw new Error(`${where}: figure id "${id}" must be lowercase letters, digits and dashes`);
       if (figures.includes(id)) throw new Error(`${where}: figure "${id}" appears twice`);
       figures.push(id);
-      out.push(renderFigure(id, block, md, ctx, where));
+      out.push(renderFigure(id, block, md, ctx, where, sourceFiles));
     } else {
       questions++;
       out.push(renderQuestion(questions, m[2].trim(), block, md, inline, where));
@@ -214,10 +222,10 @@ export function renderLessonBody(body: string, ctx: RenderContext): RenderedLess
   }
   flush();
   const html = out.join('\n');
-  return { html, figures, questions, headings: env.headings, words: countWords(html) };
+  return { html, figures, questions, headings: env.headings, words: countWords(html), sourceFiles: [...sourceFiles] };
 }
 
-function renderFigure(id: string, block: string[], md: Markdown, ctx: RenderContext, where: string): string {
+function renderFigure(id: string, block: string[], md: Markdown, ctx: RenderContext, where: string, sourceFiles: Set<string>): string {
   const sources: string[] = [];
   const caption: string[] = [];
   for (const line of block) {
@@ -227,10 +235,13 @@ function renderFigure(id: string, block: string[], md: Markdown, ctx: RenderCont
   }
   const listings = sources.map((ref) => {
     const { name, file, language, html } = resolveSource(ctx.root, ref, dirname(ctx.file), where);
+    sourceFiles.add(file);
+    // Lesson pages sit two folders below the site root (lessons/<slug>/).
     return (
       `<details class="source-view"><summary>Read the code: <code>${escapeHtml(name)}</code> ` +
       `<span class="source-file">${escapeHtml(file)}</span></summary>` +
-      `<pre><code class="hljs language-${language}">${html}</code></pre></details>`
+      `<pre><code class="hljs language-${language}">${html}</code></pre>` +
+      `<p class="source-whole"><a href="../../${escapeHtml(wholeFilePath(file))}">Open the whole file, ${escapeHtml(file)}</a></p></details>`
     );
   });
   const cap = caption.join('\n').trim();

@@ -5,7 +5,7 @@
  */
 import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { renderLessonBody, type RenderedLesson } from './markdown.ts';
+import { renderLessonBody, wholeFilePath, type RenderedLesson } from './markdown.ts';
 
 export interface LessonMeta {
   slug: string;
@@ -366,7 +366,7 @@ export function writePages(
   root: string,
   courseUrl: string | undefined,
   csp = true,
-): { inputs: Record<string, string>; lessons: LessonMeta[]; oembeds: Record<string, string> } {
+): { inputs: Record<string, string>; lessons: LessonMeta[]; oembeds: Record<string, string>; sources: Record<string, string> } {
   withCsp = csp;
   const base = courseBase(courseUrl);
   const site = siteInfo(root);
@@ -374,9 +374,11 @@ export function writePages(
   const inputs: Record<string, string> = { home: join(root, 'index.html') };
   const facts = new Map<string, LessonFacts>();
   const oembeds: Record<string, string> = {};
+  const sources: Record<string, string> = {};
   for (const l of lessons) {
     const rendered = renderLessonBody(l.body, { root, file: l.file });
     facts.set(l.slug, lessonFacts(rendered));
+    for (const f of rendered.sourceFiles) sources[wholeFilePath(f)] = readFileSync(join(root, f), 'utf8');
     const { html, figures } = lessonPage(l, lessons, root, rendered, site);
     const file = join(root, 'lessons', l.slug, 'index.html');
     writeFileSync(file, html);
@@ -390,7 +392,7 @@ export function writePages(
     inputs[`lessons/${l.slug}`] = file;
   }
   writeFileSync(inputs.home, homePage(lessons, facts, site));
-  return { inputs, lessons, oembeds };
+  return { inputs, lessons, oembeds, sources };
 }
 
 /**

@@ -2,7 +2,8 @@
  * The vite plugin that turns lessons/<slug>/ folders into pages: it writes
  * the generated HTML before vite reads its inputs, regenerates on edits in
  * dev, puts the CSP on built pages, and emits the oEmbed documents (each
- * lesson's oembed.json and one per figure, lessons/<slug>/oembed/<figure>.json).
+ * lesson's oembed.json and one per figure, lessons/<slug>/oembed/<figure>.json)
+ * and the whole files that listings are cut from (source/<path>.txt).
  */
 import { existsSync, readFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
@@ -12,6 +13,7 @@ import { writeKitPages, writePages } from './pages.ts';
 export function lessonsPlugin(root: string): Plugin {
   const courseUrl = process.env.COURSE_URL;
   let oembeds: Record<string, string> = {};
+  let sources: Record<string, string> = {};
   let csp = true;
   return {
     name: 'basic-animation-lessons',
@@ -19,6 +21,7 @@ export function lessonsPlugin(root: string): Plugin {
       csp = env.command === 'build';
       const generated = writePages(root, courseUrl, csp);
       oembeds = generated.oembeds;
+      sources = generated.sources;
       if (csp && !courseUrl && !process.env.VITEST) console.warn('COURSE_URL is not set: the oEmbed documents carry relative iframe URLs, which embedding sites cannot use.');
       // Kit test pages (e2e/kit/*.ts) only for the e2e build, never for the published site.
       const kit = process.env.COURSE_KIT_PAGES === '1' ? writeKitPages(root, csp) : {};
@@ -40,7 +43,8 @@ export function lessonsPlugin(root: string): Plugin {
       server.watcher.on('add', regenerate);
     },
     generateBundle() {
-      for (const [fileName, source] of Object.entries(oembeds)) {
+      // The oEmbed documents, and the whole files that "Read the code" listings are cut from.
+      for (const [fileName, source] of Object.entries({ ...oembeds, ...sources })) {
         this.emitFile({ type: 'asset', fileName, source });
       }
       // The footer links the licence; the site carries its text, wherever it is hosted.

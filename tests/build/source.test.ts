@@ -3,7 +3,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { renderLessonBody } from '../../src/build/markdown';
+import { renderLessonBody, wholeFilePath } from '../../src/build/markdown';
 import { extractExport, extractGlslFunction, resolveSource } from '../../src/build/source';
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
@@ -108,5 +108,13 @@ describe('source references', () => {
     expect(html).toContain('<span class="source-file">src/render/gpu/taa.frag.glsl</span>');
     expect(html).toContain('<span class="source-file">lessons/demo/model.ts</span>');
     expect(html).not.toMatch(/\sstyle="/);
+  });
+  it('a listing shows the named function and links the whole file, which the build carries', () => {
+    const { html, sourceFiles } = renderLessonBody('::: figure f\nCaption.\nsource: ./model.twice\n:::\n', { root: fixture, file: 'lessons/demo/lesson.md' });
+    const code = /<pre><code[^>]*>([\s\S]*?)<\/code><\/pre>/.exec(html)![1].replace(/<[^>]+>/g, '');
+    expect(code.startsWith('/** Twice t. */')).toBe(true);
+    expect(code).not.toContain('Header');
+    expect(html).toContain(`<a href="../../${wholeFilePath('lessons/demo/model.ts')}">Open the whole file, lessons/demo/model.ts</a>`);
+    expect(sourceFiles).toEqual(['lessons/demo/model.ts']);
   });
 });
