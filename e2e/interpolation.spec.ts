@@ -2,8 +2,8 @@
  * What is special about the interpolation lesson: speed is flat only with
  * arc length on, kinked handles make the piecewise joins C⁰, coincident key
  * times are a jump, the degree shows only its attractors, the arm shrinks only
- * when its endpoint is interpolated, and keyframes can be dragged on the
- * canvas (in both figures that show them).
+ * when its endpoint is interpolated, keyframes can be dragged on the canvas
+ * (in both figures that show them), and keys can be added and removed.
  */
 import { expect, openLesson, params, reveal, test } from './helpers';
 
@@ -114,4 +114,31 @@ test('a keyframe dragged on the canvas moves, and the URL keeps it', async ({ pa
   const moved = (await params(page)).keys as number[][];
   expect(moved[2][1]).toBeLessThan(mid[2][1] - 0.05);
   expect(moved[2][0]).toBe(mid[2][0]);
+});
+
+test('Add key and Remove key change the number of keys within 2–6, by keyboard, and the URL keeps it', async ({ page }) => {
+  await openLesson(page, LESSON, { reveal: false });
+  await reveal(page, 'keyframes');
+  const fig = page.locator('#figure-keyframes');
+  const add = fig.locator('[data-points-add="keys"]'), remove = fig.locator('[data-points-remove="keys"]');
+  await add.focus();
+  await page.keyboard.press('Enter');
+  // The new key falls halfway across the longest gap in time (0.2 to 0.75).
+  expect(((await params(page)).keys as number[][]).map((k) => k[0])).toEqual([0, 0.2, 0.48, 0.75, 1]);
+  await expect(fig.locator('.points-row')).toHaveCount(5);
+  await expect.poll(() => page.evaluate(() => location.search)).toContain('0.48,');
+  await page.keyboard.press('Enter');
+  await page.keyboard.press('Enter');
+  expect(((await params(page)).keys as number[][]).length).toBe(6);
+  await expect(add).toHaveAttribute('aria-disabled', 'true');
+  await expect(add).toBeFocused();
+  await remove.focus();
+  for (let i = 0; i < 5; i++) await page.keyboard.press('Enter');
+  expect(((await params(page)).keys as number[][]).length).toBe(2);
+  await expect(remove).toHaveAttribute('aria-disabled', 'true');
+  await expect(remove).toHaveText('Remove key 2');
+  await expect.poll(() => page.evaluate(() => new URLSearchParams(location.search).get('keys'))).toBe('0,-0.85,-0.55;0.2,-0.45,0.6');
+  await page.reload();
+  await page.waitForFunction(() => !!window.__lesson);
+  expect(((await params(page)).keys as number[][]).length).toBe(2);
 });

@@ -42,6 +42,7 @@ const params = {
     minCount: 2,
     maxCount: 6,
     sortedAxis: 0,
+    pointName: 'key',
     default: [
       [0, -0.85, -0.55],
       [0.2, -0.45, 0.6],

@@ -58,8 +58,7 @@ export function createArmScene(ctx: SceneContext<P>) {
         joints.count = 2;
 
         labels.at(view, 'shoulder', 0, 0, 0, 10, 8, 'muted');
-        labels.add(byEndpoint ? 'interpolating the endpoint: the hand moves on a straight line' : 'interpolating the angle: the hand stays on the circle', view.x + 8, view.y + 8, 'title');
-        labels.add('faint: the other choice', view.x + 8, view.y + 26, 'muted');
+        labels.heading(view, byEndpoint ? 'interpolating the endpoint: the hand moves on a straight line' : 'interpolating the angle: the hand stays on the circle', 'faint: the other choice');
       },
     };
   });

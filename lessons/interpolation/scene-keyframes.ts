@@ -1,7 +1,7 @@
 /**
  * Keyframes in space and on a timeline; a dot moves by linear interpolation.
  * Drag a key in space (x, y) or on the timeline (time); on the focused
- * canvas, keys 1–6 pick a key, arrows move it, Shift+arrows change its time.
+ * canvas, the digit keys pick a key, arrows move it, Shift+arrows change its time.
  */
 import { sampleLinear } from '../../src/core/interpolation';
 import { figureScene } from '../../src/render/figure';

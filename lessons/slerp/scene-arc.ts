@@ -26,11 +26,18 @@ const WEDGE = 25;
 const WEDGE_R = 0.2;
 const STRIP_PX = 5;
 
-const LEGEND: readonly (readonly [InterpolationMethod, string])[] = [
-  ['lerp', 'lerp: on the chord'],
-  ['nlerp', 'nlerp: pushed out to the circle'],
-  ['slerp', 'slerp: along the arc'],
+// [method, text, text for a narrow plane]
+const LEGEND: readonly (readonly [InterpolationMethod, string, string])[] = [
+  ['lerp', 'lerp: on the chord', 'lerp: chord'],
+  ['nlerp', 'nlerp: pushed out to the circle', 'nlerp: pushed out'],
+  ['slerp', 'slerp: along the arc', 'slerp: arc'],
 ];
+/** The legend's left edge (world x) and its first row (CSS px under the origin): inside the circle's lower half, where nothing else is drawn (every q(t) has y ≥ 0). */
+const LEGEND_X = -0.7;
+const LEGEND_TOP_PX = 26;
+const LEGEND_ROW_PX = 17;
+/** Room (CSS px) from LEGEND_X to x = 1 below which the legend takes its short texts. */
+const LEGEND_WIDE_PX = 230;
 
 const shown = (p: Params, m: InterpolationMethod) => (m === 'lerp' ? p.showLerp : m === 'nlerp' ? p.showNlerp : p.showSlerp);
 
@@ -48,14 +55,17 @@ export function createArcScene(ctx: SceneContext<Params>) {
     const arc = new Stroke(ARC, palette.blue, 3.5, -0.15);
     const chord = new Stroke(2, palette.vermillion, 2.5, -0.1);
     const lerpDots = new Discs(SAMPLES, palette.vermillion, 3.5, 0.1);
-    const slerpDots = new Discs(SAMPLES, palette.blue, 5.5, 0.12);
+    // slerp's dots are rings and nlerp's sit on top of them, so where the two meet both show.
+    const slerpDots = new Discs(SAMPLES, palette.blue, 6, 0.12);
+    const slerpHoles = new Discs(SAMPLES + 1, palette.background, 3.8, 0.13);
     const nlerpDots = new Discs(SAMPLES, palette.green, 3.2, 0.14);
     const ends = new Discs(3, palette.ink, 4.5, 0.2);
     const current = new Discs(3, palette.ink, 8, 0.3);
     const legend = new Discs(3, palette.ink, 6, 0.3);
+    const legendHole = new Discs(1, palette.background, 3.6, 0.31);
     plane.scene.add(
       ...[circle, radius0, radiusB, wedge, ...rays, ray, arc, chord].map((s) => s.mesh),
-      ...[lerpDots, slerpDots, nlerpDots, ends, current, legend].map((d) => d.mesh),
+      ...[lerpDots, slerpDots, slerpHoles, nlerpDots, ends, current, legend, legendHole].map((d) => d.mesh),
     );
 
     // ---- one object per method
@@ -141,10 +151,12 @@ export function createArcScene(ctx: SceneContext<Params>) {
           rays[k].mesh.visible = p.showNlerp;
           at(c, 'slerp', t);
           slerpDots.place(k, c[0], c[1], upp);
+          slerpHoles.place(k, c[0], c[1], upp);
         }
         lerpDots.count = p.showLerp ? SAMPLES : 0;
         nlerpDots.count = p.showNlerp ? SAMPLES : 0;
         slerpDots.count = p.showSlerp ? SAMPLES : 0;
+        slerpHoles.count = slerpDots.count;
 
         ends.place(0, 0, 0, upp, palette.ink, 3.5);
         ends.place(1, 1, 0, upp, palette.ink);
@@ -183,13 +195,19 @@ export function createArcScene(ctx: SceneContext<Params>) {
         else labels.at(plane, end, 1.12 * bx, 1.12 * by, 0, -10, -9);
         labels.at(plane, '0', 0, 0, 0, -4, 6, 'muted');
         if (omega > 4 * DEG) labels.at(plane, 'ω', 0.33 * Math.cos(omega / 2), 0.33 * Math.sin(omega / 2), 0, -4, -8);
-        LEGEND.forEach(([m, text], i) => {
-          const ly = plane.y + plane.height - 14 - 20 * (2 - i);
-          plane.toWorld(world, plane.x + 16, ly);
+        const narrow = (1 - LEGEND_X) / upp < LEGEND_WIDE_PX;
+        plane.toPixel(world, LEGEND_X, 0);
+        const lx = world[0], ly0 = world[1] + LEGEND_TOP_PX;
+        for (let i = 0; i < LEGEND.length; i++) {
+          const [m, wide, short] = LEGEND[i];
+          const ly = ly0 + LEGEND_ROW_PX * i;
+          plane.toWorld(world, lx, ly);
           legend.place(i, world[0], world[1], upp, METHOD_COLOR[m]);
-          labels.add(shown(p, m) ? text : `${m}: hidden`, plane.x + 26, ly - 8, shown(p, m) ? '' : 'muted');
-        });
+          if (m === 'slerp') legendHole.place(0, world[0], world[1], upp);
+          labels.add(shown(p, m) ? (narrow ? short : wide) : `${m}: hidden`, lx + 10, ly - 7, shown(p, m) ? '' : 'muted');
+        }
         legend.count = 3;
+        legendHole.count = 1;
         for (const o of objects) {
           const x = o.view.x + STRIP_PX + 6, y = o.view.y + 6;
           if (!shown(p, o.method)) {

@@ -12,6 +12,8 @@ export class Labels {
   private readonly layer: HTMLElement;
   private readonly spans: HTMLSpanElement[] = [];
   private used = 0;
+  private readonly headings: HTMLDivElement[] = [];
+  private headingsUsed = 0;
   private width = 0;
   private height = 0;
 
@@ -25,6 +27,7 @@ export class Labels {
   /** Call before placing this frame's labels. */
   begin(): void {
     this.used = 0;
+    this.headingsUsed = 0;
     this.width = this.layer.clientWidth;
     this.height = this.layer.clientHeight;
   }
@@ -40,15 +43,50 @@ export class Labels {
     if (span.textContent !== text) span.textContent = text;
     const cls = `figure-label ${className}`.trim();
     if (span.className !== cls) span.className = cls;
-    if (this.width > 0 && this.height > 0) {
-      span.style.left = `${((Math.round(x) / this.width) * 100).toFixed(3)}%`;
-      span.style.top = `${((Math.round(y) / this.height) * 100).toFixed(3)}%`;
-    } else {
-      span.style.left = `${Math.round(x)}px`;
-      span.style.top = `${Math.round(y)}px`;
-    }
+    this.place(span, x, y);
     span.hidden = false;
     this.used++;
+  }
+
+  /**
+   * A view's heading: a bold title and an optional note under it, at the
+   * view's top left. It wraps to the view's width, and the note follows the
+   * title's last line, so a title too long for a phone takes two lines
+   * instead of running off the canvas.
+   */
+  heading(view: { x: number; y: number; width: number }, title: string, note = '', inset = 8): void {
+    let box = this.headings[this.headingsUsed];
+    if (!box) {
+      box = document.createElement('div');
+      box.className = 'figure-heading';
+      for (const cls of ['figure-label title', 'figure-label muted']) {
+        const line = document.createElement('span');
+        line.className = cls;
+        box.appendChild(line);
+      }
+      this.headings.push(box);
+      this.layer.appendChild(box);
+    }
+    const t = box.children[0] as HTMLElement, n = box.children[1] as HTMLElement;
+    if (t.textContent !== title) t.textContent = title;
+    if (n.textContent !== note) n.textContent = note;
+    this.place(box, view.x + inset, view.y + inset);
+    const room = Math.max(1, view.width - 2 * inset);
+    box.style.maxWidth = this.width > 0 ? `${((room / this.width) * 100).toFixed(3)}%` : `${room}px`;
+    box.hidden = t.hidden = false;
+    n.hidden = !note;
+    this.headingsUsed++;
+  }
+
+  /** Percentages of the overlay once it has a size (see the file comment). */
+  private place(node: HTMLElement, x: number, y: number): void {
+    if (this.width > 0 && this.height > 0) {
+      node.style.left = `${((Math.round(x) / this.width) * 100).toFixed(3)}%`;
+      node.style.top = `${((Math.round(y) / this.height) * 100).toFixed(3)}%`;
+    } else {
+      node.style.left = `${Math.round(x)}px`;
+      node.style.top = `${Math.round(y)}px`;
+    }
   }
 
   /** A label at world point (x, y, z) of a view, offset by (dx, dy) CSS px. */
@@ -68,6 +106,12 @@ export class Labels {
   /** Hides the labels not placed since begin(). */
   end(): void {
     for (let i = this.used; i < this.spans.length; i++) this.spans[i].hidden = true;
+    // The lines too: the tests read each .figure-label's own hidden flag.
+    for (let i = this.headingsUsed; i < this.headings.length; i++) {
+      const box = this.headings[i];
+      box.hidden = true;
+      for (const line of box.children) (line as HTMLElement).hidden = true;
+    }
   }
 
   dispose(): void {

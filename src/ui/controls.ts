@@ -3,7 +3,7 @@
  * and a list of number fields for points. Each shows its value and unit in a
  * live <output>. Text from anywhere is set with textContent, never as HTML.
  */
-import { displayValue, stepDigits, type ParamSpec, type PointsParam } from './params';
+import { addPoint, displayValue, removePoint, stepDigits, type ParamSpec, type PointsParam } from './params';
 
 export interface Control {
   element: HTMLElement;
@@ -101,6 +101,30 @@ function createPointsControl(
   let current = value.map((p) => [...p]);
   let inputs: HTMLInputElement[][] = [];
 
+  // Add and Remove, where the schema allows more than one count. Not .param-control: they
+  // change the count, not a value. aria-disabled, not disabled, so a focused button keeps focus.
+  const noun = spec.pointName ?? 'point';
+  const count = spec.minCount < spec.maxCount ? el('div', { class: 'points-count' }) : null;
+  const add = el('button', { type: 'button', 'data-points-add': name }, `Add ${noun}`);
+  const remove = el('button', { type: 'button', 'data-points-remove': name });
+  if (count) {
+    add.addEventListener('click', () => {
+      if (current.length < spec.maxCount) onInput(addPoint(spec, current));
+    });
+    remove.addEventListener('click', () => {
+      if (current.length > spec.minCount) onInput(removePoint(spec, current));
+    });
+    count.append(add, remove);
+    wrap.append(count);
+  }
+  const showCount = () => {
+    if (!count) return;
+    const last = spec.rowLabels?.[current.length - 1] ?? String(current.length);
+    remove.textContent = `Remove ${noun} ${last}`;
+    add.setAttribute('aria-disabled', String(current.length >= spec.maxCount));
+    remove.setAttribute('aria-disabled', String(current.length <= spec.minCount));
+  };
+
   const build = () => {
     grid.replaceChildren();
     inputs = current.map((p, i) => {
@@ -161,11 +185,13 @@ function createPointsControl(
     applyMask();
   };
   build();
+  showCount();
   return {
     element: wrap,
     set: (v) => {
       set(v);
       applyMask();
+      showCount();
     },
     setActive,
   };

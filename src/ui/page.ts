@@ -93,18 +93,31 @@ declare global {
   }
 }
 
-/** Display math wider than the column scrolls; a scroll region must be reachable by keyboard. */
+/**
+ * Display math wider than the column scrolls; a scroll region must be reachable by keyboard,
+ * and data-more names the side that has more (site.css fades that edge: a phone shows no scrollbar).
+ */
 function makeWideMathFocusable(root: ParentNode): void {
+  const showMore = (d: HTMLElement) => {
+    const left = d.scrollLeft > 1, right = d.scrollLeft + d.clientWidth < d.scrollWidth - 1;
+    const more = left && right ? 'both' : left ? 'left' : right ? 'right' : '';
+    if ((d.dataset.more ?? '') !== more) d.dataset.more = more;
+  };
+  const onScroll = (e: Event) => showMore(e.currentTarget as HTMLElement);
   const update = () => {
     for (const d of root.querySelectorAll<HTMLElement>('.math-display')) {
       if (d.scrollWidth > d.clientWidth + 1) {
         d.tabIndex = 0;
         d.setAttribute('role', 'group');
         d.setAttribute('aria-label', 'Equation (scrolls sideways)');
+        d.addEventListener('scroll', onScroll, { passive: true });
+        showMore(d);
       } else if (d.hasAttribute('tabindex')) {
         d.removeAttribute('tabindex');
         d.removeAttribute('role');
         d.removeAttribute('aria-label');
+        d.removeEventListener('scroll', onScroll);
+        delete d.dataset.more;
       }
     }
   };

@@ -53,6 +53,8 @@ export interface PointsParam {
   sortedAxis?: number;
   /** Names of the rows in the controls (default: 1, 2, 3, …). */
   rowLabels?: readonly string[];
+  /** What one point is called on the buttons that add and remove one (default 'point'). */
+  pointName?: string;
 }
 
 export type ParamSpec = RangeParam | SelectParam | CheckboxParam | PointsParam;
@@ -92,6 +94,36 @@ export function snapToStep(x: number, min: number, max: number, step: number): n
   const k = Math.round((clamped - min) / step);
   const snapped = Math.min(max, min + k * step);
   return Number(snapped.toFixed(stepDigits(step) + 2));
+}
+
+/**
+ * The points with one more, halfway across the widest gap between neighbours
+ * (along sortedAxis when there is one, so a new key falls between two times),
+ * or the same points at maxCount.
+ */
+export function addPoint(spec: PointsParam, points: readonly (readonly number[])[]): number[][] {
+  const next = points.map((p) => [...p]);
+  if (next.length >= spec.maxCount || next.length === 0) return next;
+  if (next.length === 1) {
+    next.push([...next[0]]);
+    return next;
+  }
+  const gap = (i: number) =>
+    spec.sortedAxis !== undefined
+      ? next[i + 1][spec.sortedAxis] - next[i][spec.sortedAxis]
+      : Math.hypot(...next[i].map((c, d) => next[i + 1][d] - c));
+  let widest = 0;
+  for (let i = 1; i < next.length - 1; i++) if (gap(i) > gap(widest)) widest = i;
+  const a = next[widest], b = next[widest + 1];
+  next.splice(widest + 1, 0, a.map((c, d) => snapToStep((c + b[d]) / 2, spec.min[d], spec.max[d], spec.step)));
+  return next;
+}
+
+/** The points less the last one, or the same points at minCount. */
+export function removePoint(spec: PointsParam, points: readonly (readonly number[])[]): number[][] {
+  const next = points.map((p) => [...p]);
+  if (next.length > spec.minCount) next.pop();
+  return next;
 }
 
 export function defaults<S extends Schema>(schema: S): ParamValues<S> {

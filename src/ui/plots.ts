@@ -28,20 +28,24 @@ function fmt(x: number): string {
   return a !== 0 && (a < 1e-3 || a >= 1e5) ? x.toExponential(2) : x.toFixed(3);
 }
 
+const axisLabel = (a: { label: string; unit?: string }) => (a.unit ? `${a.label} (${a.unit})` : a.label);
+
 export function createPlot<P>(def: PlotDef<P>, params: Readonly<P>): LivePlot<P> {
   const figure = el('figure', { class: 'plot', 'data-plot': def.id });
   const caption = el('figcaption', {}, def.title);
+  // The y label sits above the chart, not turned along its axis: turned, it has only the
+  // plot area's height (about 110 px), which a label with a unit often overruns.
+  const yLabel = el('p', { class: 'plot-ylabel' }, axisLabel(def.y));
   const chart = el('div', { class: 'plot-chart', role: 'img', 'aria-label': def.title });
   const summary = el('p', { class: 'plot-summary' });
   const details = el('details', { class: 'plot-table' });
   details.append(el('summary', {}, 'Plot data as a table'));
   const table = el('table');
   details.append(table);
-  figure.append(caption, chart, summary, details);
+  figure.append(caption, yLabel, chart, summary, details);
 
   let cursorX = def.cursor ? def.cursor(params) : NaN;
   let data: PlotData = def.data(params);
-  const axisLabel = (a: { label: string; unit?: string }) => (a.unit ? `${a.label} (${a.unit})` : a.label);
 
   const cursorPlugin: uPlot.Plugin = {
     hooks: {
@@ -81,7 +85,7 @@ export function createPlot<P>(def: PlotDef<P>, params: Readonly<P>): LivePlot<P>
     },
     axes: [
       { label: axisLabel(def.x), stroke: AXIS_INK, grid: { stroke: GRID } },
-      { label: axisLabel(def.y), stroke: AXIS_INK, grid: { stroke: GRID } },
+      { stroke: AXIS_INK, grid: { stroke: GRID } },
     ],
     series: [
       { label: def.x.label },

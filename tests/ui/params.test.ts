@@ -1,11 +1,13 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
+  addPoint,
   coerce,
   defaults,
   formatValue,
   parseNumber,
   parseQuery,
+  removePoint,
   snapToStep,
   stepDigits,
   toQuery,
@@ -62,6 +64,29 @@ describe('snapToStep and stepDigits', () => {
       fc.property(fc.double({ min: -1e6, max: 1e6, noNaN: true }), (x) => {
         const v = snapToStep(x, 0, 1, 0.05);
         return v >= 0 && v <= 1 && Math.abs(v / 0.05 - Math.round(v / 0.05)) < 1e-9;
+      }),
+      FC_PARAMS,
+    );
+  });
+});
+
+describe('addPoint and removePoint', () => {
+  const spec = schema.keys;
+  it('adds a key halfway across the widest gap in time, snapped to the step', () => {
+    expect(addPoint(spec, [[0, 0], [0.2, 1], [1, -1]])).toEqual([[0, 0], [0.2, 1], [0.6, 0], [1, -1]]);
+    expect(addPoint(spec, [[0, 0.5], [0.25, 0]])).toEqual([[0, 0.5], [0.13, 0.25], [0.25, 0]]);
+  });
+  it('keeps the count within minCount and maxCount, and the keys valid', () => {
+    const full = [[0, 0], [0.1, 0], [0.2, 0], [1, 0]];
+    expect(addPoint(spec, full)).toEqual(full);
+    expect(removePoint(spec, [[0, 0], [1, 1]])).toEqual([[0, 0], [1, 1]]);
+    expect(removePoint(spec, full)).toEqual([[0, 0], [0.1, 0], [0.2, 0]]);
+    fc.assert(
+      fc.property(fc.array(fc.tuple(fc.integer({ min: 0, max: 100 }), fc.integer({ min: -100, max: 100 })), { minLength: 2, maxLength: 3 }), (rows) => {
+        const keys = rows.map(([t, v]) => [t / 100, v / 100]).sort((a, b) => a[0] - b[0]);
+        const next = addPoint(spec, keys);
+        expect(next).toHaveLength(keys.length + 1);
+        expect(coerce('keys', spec, next).notice).toBeUndefined();
       }),
       FC_PARAMS,
     );
