@@ -78,12 +78,28 @@ test('the embedded gimbal figure at lock: 2 degrees of freedom; δ turns the rin
   await test.step('at lock the compensation leaves the object where it is, for every order', async () => {
     for (const seq of SEQUENCES) {
       for (const a2 of [90, -90]) {
-        await set(page, { seq, a1: 30, a2, a3: 25, comp: 0 });
-        expect((await readout(page, 'gimbal', 'degrees of freedom')).value, `${seq} at ${a2}°`).toBe('2');
-        for (const comp of [40, -65]) {
-          await set(page, { comp });
-          const moved = degrees((await readout(page, 'gimbal', 'δ moved the object by')).value);
-          expect(moved, `${seq} at ${a2}°, δ = ${comp}°: the object must not move`).toBe(0);
+        // The same settings and readouts as set() and readout(), in one round trip per case.
+        const r = await page.evaluate(
+          async ({ seq, a2 }) => {
+            const l = window.__lesson!;
+            const read = (want: string) =>
+              [...document.querySelectorAll('figure[data-figure="gimbal"] .readout')].find((e) => e.querySelector('dt')?.textContent === want)?.querySelector('dd')?.textContent ?? '';
+            for (const [k, v] of Object.entries({ seq, a1: 30, a2, a3: 25, comp: 0 })) l.setParam(k, v);
+            await l.frame();
+            const dof = read('degrees of freedom');
+            const moved: string[] = [];
+            for (const comp of [40, -65]) {
+              l.setParam('comp', comp);
+              await l.frame();
+              moved.push(read('δ moved the object by'));
+            }
+            return { dof, moved };
+          },
+          { seq, a2 },
+        );
+        expect(r.dof, `${seq} at ${a2}°`).toBe('2');
+        for (const [i, comp] of [40, -65].entries()) {
+          expect(degrees(r.moved[i]), `${seq} at ${a2}°, δ = ${comp}°: the object must not move`).toBe(0);
         }
       }
     }

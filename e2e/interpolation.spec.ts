@@ -67,7 +67,7 @@ test('interpolating the endpoint shrinks the arm; the angle does not', async ({ 
   await expect(length).toHaveText('1.00');
 });
 
-test('a keyframe dragged on the canvas moves, and the URL keeps it', async ({ page }) => {
+test('a keyframe dragged on the canvas moves, and the URL keeps it; Add key and Remove key by keyboard, within 2–6 keys', async ({ page }) => {
   await openLesson(page, LESSON, { reveal: false });
   await reveal(page, 'keyframes');
   const before = (await params(page)).keys as number[][];
@@ -114,11 +114,10 @@ test('a keyframe dragged on the canvas moves, and the URL keeps it', async ({ pa
   const moved = (await params(page)).keys as number[][];
   expect(moved[2][1]).toBeLessThan(mid[2][1] - 0.05);
   expect(moved[2][0]).toBe(mid[2][0]);
-});
 
-test('Add key and Remove key change the number of keys within 2–6, by keyboard, and the URL keeps it', async ({ page }) => {
-  await openLesson(page, LESSON, { reveal: false });
-  await reveal(page, 'keyframes');
+  // On the same page: Add key and Remove key, by keyboard, within 2–6 keys, and the URL keeps it.
+  await page.evaluate(() => window.__lesson!.setParam('keys', (window.__lesson!.schema.keys as { default: unknown }).default));
+
   const fig = page.locator('#figure-keyframes');
   const add = fig.locator('[data-points-add="keys"]'), remove = fig.locator('[data-points-remove="keys"]');
   await add.focus();
