@@ -177,6 +177,8 @@ export class Stage {
   private timingCount = 0;
   private readonly cleanups: (() => void)[] = [];
   private readonly resetters: (() => void)[] = [];
+  /** Something changed since the last render (the canvas's picture is out of date). */
+  private stale = true;
   private disposed = false;
   /** False while the figure is scrolled out of view: renders wait until it is back. */
   private visible = true;
@@ -293,6 +295,7 @@ export class Stage {
 
   /** Asks for a render in the next animation frame (coalesced). */
   invalidate(): void {
+    this.stale = true;
     if (this.disposed) return;
     if (this.visible) requestRender(this);
     else this.missedFrame = true;
@@ -327,6 +330,7 @@ export class Stage {
     const t0 = performance.now();
     this.draw();
     this.picture.drawImage(this.gl.canvas, 0, this.gl.canvas.height - this.canvas.height, this.canvas.width, this.canvas.height, 0, 0, this.canvas.width, this.canvas.height);
+    this.stale = false;
     this.timings[this.timingCount % TIMING_WINDOW] = performance.now() - t0;
     this.timingCount++;
   }
@@ -344,21 +348,35 @@ export class Stage {
 
   /** Renders, then reads the pixels back and hashes them (FNV-1a). */
   snapshot(): Snapshot {
-    this.renderNow();
-    // The corner just drawn, bottom row first (as readPixels of a canvas of the figure's own).
-    const gl = this.renderer.getContext();
     const w = this.canvas.width;
     const h = this.canvas.height;
-    const px = new Uint8Array(w * h * 4);
-    if (!this.lost && this.scene) gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    let px: Uint8Array | Uint8ClampedArray;
+    let rowStep: number;
+    if (this.stale || this.lost || !this.scene) {
+      // Render, then read the corner just drawn, bottom row first (readPixels).
+      this.renderNow();
+      px = new Uint8Array(w * h * 4);
+      if (!this.lost && this.scene) this.renderer.getContext().readPixels(0, 0, w, h, WebGL2RenderingContext.RGBA, WebGL2RenderingContext.UNSIGNED_BYTE, px);
+      rowStep = 1;
+    } else {
+      // Nothing changed since the last render: what the canvas shows is that picture (no second render).
+      px = this.picture.getImageData(0, 0, w, h).data;
+      rowStep = -1;
+    }
     let hash = 0x811c9dc5;
     let differ = 0;
-    const r0 = px[0], g0 = px[1], b0 = px[2];
-    for (let i = 0; i < px.length; i += 4) {
-      hash = Math.imul(hash ^ px[i], 16777619);
-      hash = Math.imul(hash ^ px[i + 1], 16777619);
-      hash = Math.imul(hash ^ px[i + 2], 16777619);
-      if (px[i] !== r0 || px[i + 1] !== g0 || px[i + 2] !== b0) differ++;
+    // The corner pixel of the bottom row is the background, as in readPixels order.
+    const first = rowStep === 1 ? 0 : (h - 1) * w * 4;
+    const r0 = px[first], g0 = px[first + 1], b0 = px[first + 2];
+    // Rows bottom first either way, so the hash does not depend on where the pixels were read.
+    for (let r = 0; r < h; r++) {
+      const row = rowStep === 1 ? r : h - 1 - r;
+      for (let i = row * w * 4, end = i + w * 4; i < end; i += 4) {
+        hash = Math.imul(hash ^ px[i], 16777619);
+        hash = Math.imul(hash ^ px[i + 1], 16777619);
+        hash = Math.imul(hash ^ px[i + 2], 16777619);
+        if (px[i] !== r0 || px[i + 1] !== g0 || px[i + 2] !== b0) differ++;
+      }
     }
     return { hash: (hash >>> 0).toString(16), width: w, height: h, nonBackground: differ / (w * h) };
   }
