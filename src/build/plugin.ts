@@ -33,7 +33,7 @@ export function lessonsPlugin(root: string): Plugin {
         // What `source:` listings read: lesson prose and files, core modules, shaders.
         if (!/^lessons\/[^/]+\/[^/]+\.(md|ts|glsl)$/.test(rel) && !/^src\/core\/.+\.ts$/.test(rel) && !/^src\/render\/.+\.glsl$/.test(rel)) return;
         try {
-          oembeds = writePages(root, courseUrl, csp).oembeds;
+          ({ oembeds, sources } = writePages(root, courseUrl, csp));
           server.ws.send({ type: 'full-reload' });
         } catch (e) {
           server.config.logger.error((e as Error).message);
@@ -41,6 +41,15 @@ export function lessonsPlugin(root: string): Plugin {
       };
       server.watcher.on('change', regenerate);
       server.watcher.on('add', regenerate);
+      // What the build emits as assets, served the same way in dev: the whole files of the listings, the licence.
+      server.middlewares.use((req, res, next) => {
+        const path = decodeURIComponent(new URL(req.url ?? '/', 'http://dev').pathname).replace(/^\/+/, '');
+        const license = join(root, 'LICENSE');
+        const text = path in sources ? readFileSync(join(root, path.slice('source/'.length, -'.txt'.length)), 'utf8') : path === 'LICENSE.txt' && existsSync(license) ? readFileSync(license, 'utf8') : null;
+        if (text === null) return next();
+        res.setHeader('content-type', 'text/plain; charset=utf-8');
+        res.end(text);
+      });
     },
     generateBundle() {
       // The oEmbed documents, and the whole files that "Read the code" listings are cut from.
