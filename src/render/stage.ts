@@ -105,6 +105,8 @@ export class SharedGL {
   readonly renderer: WebGLRenderer;
   readonly stages = new Set<Stage>();
   lost = false;
+  /** Kept from when the context lived (a lost context gives no extensions), for simulateLoss. */
+  private loseExt: WEBGL_lose_context | null = null;
   /** Drawing buffer size in CSS px (the renderer's size). */
   private width = 0;
   private height = 0;
@@ -146,14 +148,12 @@ export class SharedGL {
   /** The tests' context loss: what the browser does when the GPU resets (WEBGL_lose_context). */
   static simulateLoss(lose: boolean): void {
     for (const gl of SharedGL.byAntialias.values()) {
-      // Asked for while the context lives: a lost context gives no extensions.
       gl.loseExt ??= gl.renderer.getContext().getExtension('WEBGL_lose_context');
       if (lose) gl.loseExt?.loseContext();
       else gl.loseExt?.restoreContext();
     }
   }
 
-  private loseExt: WEBGL_lose_context | null = null;
 
   /** Grows the drawing buffer to hold a w × h figure (growing only: a resize reallocates it). */
   fit(w: number, h: number): void {
@@ -346,31 +346,20 @@ export class Stage {
     this.scene!.render(r, this.width, this.height);
   }
 
-  /** Renders, then reads the pixels back and hashes them (FNV-1a). */
+  /** The picture the canvas shows (rendered first if something changed), hashed (FNV-1a). */
   snapshot(): Snapshot {
+    if (this.stale) this.renderNow();
     const w = this.canvas.width;
     const h = this.canvas.height;
-    let px: Uint8Array | Uint8ClampedArray;
-    let rowStep: number;
-    if (this.stale || this.lost || !this.scene) {
-      // Render, then read the corner just drawn, bottom row first (readPixels).
-      this.renderNow();
-      px = new Uint8Array(w * h * 4);
-      if (!this.lost && this.scene) this.renderer.getContext().readPixels(0, 0, w, h, WebGL2RenderingContext.RGBA, WebGL2RenderingContext.UNSIGNED_BYTE, px);
-      rowStep = 1;
-    } else {
-      // Nothing changed since the last render: what the canvas shows is that picture (no second render).
-      px = this.picture.getImageData(0, 0, w, h).data;
-      rowStep = -1;
-    }
+    // The canvas holds exactly the rendered pixels; nothing while the context is lost.
+    const px = this.lost || !this.scene ? new Uint8ClampedArray(w * h * 4) : this.picture.getImageData(0, 0, w, h).data;
     let hash = 0x811c9dc5;
     let differ = 0;
-    // The corner pixel of the bottom row is the background, as in readPixels order.
-    const first = rowStep === 1 ? 0 : (h - 1) * w * 4;
-    const r0 = px[first], g0 = px[first + 1], b0 = px[first + 2];
-    // Rows bottom first either way, so the hash does not depend on where the pixels were read.
-    for (let r = 0; r < h; r++) {
-      const row = rowStep === 1 ? r : h - 1 - r;
+    // Bottom row first, the order readPixels gives, so hashes stay those of earlier builds;
+    // its first pixel is the background corner.
+    const bottom = (h - 1) * w * 4;
+    const r0 = px[bottom], g0 = px[bottom + 1], b0 = px[bottom + 2];
+    for (let row = h - 1; row >= 0; row--) {
       for (let i = row * w * 4, end = i + w * 4; i < end; i += 4) {
         hash = Math.imul(hash ^ px[i], 16777619);
         hash = Math.imul(hash ^ px[i + 1], 16777619);

@@ -104,21 +104,25 @@ function createPointsControl(
   // Add and Remove, where the schema allows more than one count. Not .param-control: they
   // change the count, not a value. aria-disabled, not disabled, so a focused button keeps focus.
   const noun = spec.pointName ?? 'point';
-  const count = spec.minCount < spec.maxCount ? el('div', { class: 'points-count' }) : null;
-  const add = el('button', { type: 'button', 'data-points-add': name }, `Add ${noun}`);
-  const remove = el('button', { type: 'button', 'data-points-remove': name });
+  const count =
+    spec.minCount < spec.maxCount
+      ? { add: el('button', { type: 'button', 'data-points-add': name }, `Add ${noun}`), remove: el('button', { type: 'button', 'data-points-remove': name }) }
+      : null;
   if (count) {
+    const { add, remove } = count;
     add.addEventListener('click', () => {
       if (current.length < spec.maxCount) onInput(addPoint(spec, current));
     });
     remove.addEventListener('click', () => {
       if (current.length > spec.minCount) onInput(removePoint(spec, current));
     });
-    count.append(add, remove);
-    wrap.append(count);
+    const bar = el('div', { class: 'points-count' });
+    bar.append(add, remove);
+    wrap.append(bar);
   }
   const showCount = () => {
     if (!count) return;
+    const { add, remove } = count;
     const last = spec.rowLabels?.[current.length - 1] ?? String(current.length);
     remove.textContent = `Remove ${noun} ${last}`;
     add.setAttribute('aria-disabled', String(current.length >= spec.maxCount));
