@@ -107,6 +107,14 @@ test.describe('site', () => {
     expect(res.status(), 'LICENSE.txt').toBe(200);
     expect(await res.text()).toContain('MIT License');
     await axe(page, 'the home page');
+    // The footer's code link: a page listing every file, each one's text served with the site.
+    await page.locator('.site-footer a[href$="code/"]').click();
+    await expect(page.locator('h1')).toHaveText('The code');
+    const core = page.locator('.code-files a', { hasText: /^slerp\.ts$/ });
+    const file = await page.request.get(new URL((await core.getAttribute('href'))!, page.url()).href);
+    expect(file.status(), 'src/core/slerp.ts as text').toBe(200);
+    expect(await file.text()).toContain('export function slerp');
+    await axe(page, 'the code page');
   });
 
   // One context without JavaScript, one load per lesson, for both static checks.

@@ -3,9 +3,10 @@
  * Writes index.html (the course home) and lessons/<slug>/index.html and
  * oembed.json; those files are build output (git-ignored), never edited.
  */
-import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { renderLessonBody, wholeFilePath, type RenderedLesson } from './markdown.ts';
+import { repositoryFiles } from './source.ts';
 
 export interface LessonMeta {
   slug: string;
@@ -24,6 +25,8 @@ export interface LessonMeta {
 export interface SiteInfo {
   repository?: string;
   license?: string;
+  /** The site carries its code, file by file, on the code page (code/). */
+  code?: boolean;
 }
 
 /** Reading speed for technical prose with math and figures, words a minute (slower than the ~240 of light reading). */
@@ -164,6 +167,7 @@ function header(homeHref: string, lessons: LessonMeta[], current?: LessonMeta): 
 /** `root`: the site root relative to the page, where the build puts LICENSE.txt. */
 export function footer(site: SiteInfo, root = './'): string {
   const links = [
+    site.code ? `<a href="${root}code/">The code, file by file</a>` : '',
     site.repository ? `<a href="${escapeHtml(site.repository)}">The source code</a>` : '',
     site.license ? `Licence: <a href="${root}LICENSE.txt">${escapeHtml(site.license)}</a>` : '',
   ].filter(Boolean);
@@ -356,6 +360,50 @@ export function oembed(lesson: LessonMeta, figure: string, base: string | undefi
   );
 }
 
+/** Top folders of the code page, in the order of the layers, with what each holds. */
+const CODE_SECTIONS: [string, string][] = [
+  ['src/core', 'the math: pure functions in Node, each with its tests in tests/core'],
+  ['src/render', 'WebGL2 through three.js: the stage, the clocks, the figure kit, GPU passes'],
+  ['src/ui', 'the page: parameter schema, controls, URL state, embeds, plots, questions'],
+  ['src/build', 'the build: lesson pages, Markdown and math, listings'],
+  ['src/sw', 'the offline service worker'],
+  ['lessons', 'one folder per lesson: prose, schema, scenes'],
+  ['tests', 'unit tests (vitest, Node)'],
+  ['e2e', 'browser tests (Playwright, headless Chromium)'],
+  ['bench', 'benchmarks against peers in the same run'],
+  ['', 'everything else: scripts, docs, configuration'],
+];
+
+/**
+ * The code page (code/index.html): every file of the course's code, linked to
+ * its whole text as the site carries it (source/<path>.txt), grouped by layer.
+ */
+export function codePage(files: string[], lessons: LessonMeta[], site: SiteInfo): string {
+  const sectionOf = (f: string) => CODE_SECTIONS.findIndex(([dir]) => dir === '' || f.startsWith(`${dir}/`));
+  const sections = CODE_SECTIONS.map(([dir, what], i) => {
+    const items = files.filter((f) => sectionOf(f) === i);
+    if (!items.length) return '';
+    const title = dir ? `<code>${escapeHtml(dir)}/</code>: ${escapeHtml(what)}` : escapeHtml(what[0].toUpperCase() + what.slice(1));
+    const list = items.map((f) => `<li><a href="../${escapeHtml(wholeFilePath(f))}">${escapeHtml(dir ? f.slice(dir.length + 1) : f)}</a></li>`).join('\n');
+    return `<h2>${title}</h2>\n<ul class="code-files">\n${list}\n</ul>`;
+  }).join('\n');
+  const repo = site.repository ? ` The repository, with its history, is at <a href="${escapeHtml(site.repository)}">${escapeHtml(site.repository)}</a>.` : '';
+  return `${head(`The code · ${SITE_TITLE}`, 'Every file of the course: the math, the figures, the pages and the tests.', '', '../')}
+<body class="code-page">
+${header('../', lessons)}
+<main id="main">
+<h1>The code</h1>
+<p class="intro">Every file this copy of the course was built from, as plain text: ${files.length} files.
+A lesson uses the page, the page the renderer, the renderer the math, never the other way round;
+<a href="../${escapeHtml(wholeFilePath('docs/architecture.md'))}">docs/architecture.md</a> tells how the pieces fit.${repo}</p>
+${sections}
+</main>
+${footer(site, '../')}
+</body>
+</html>
+`;
+}
+
 /**
  * Writes every generated page and each lesson's oembed.json (the dev server
  * serves them from the tree); returns the HTML entry files for the build and
@@ -369,7 +417,8 @@ export function writePages(
 ): { inputs: Record<string, string>; lessons: LessonMeta[]; oembeds: Record<string, string>; sources: Record<string, string> } {
   withCsp = csp;
   const base = courseBase(courseUrl);
-  const site = siteInfo(root);
+  const files = repositoryFiles(root);
+  const site: SiteInfo = { ...siteInfo(root), code: files.length > 0 };
   const lessons = discoverLessons(root);
   const inputs: Record<string, string> = { home: join(root, 'index.html') };
   const facts = new Map<string, LessonFacts>();
@@ -392,6 +441,12 @@ export function writePages(
     inputs[`lessons/${l.slug}`] = file;
   }
   writeFileSync(inputs.home, homePage(lessons, facts, site));
+  if (site.code) {
+    for (const f of files) sources[wholeFilePath(f)] ??= readFileSync(join(root, f), 'utf8');
+    mkdirSync(join(root, 'code'), { recursive: true });
+    inputs.code = join(root, 'code', 'index.html');
+    writeFileSync(inputs.code, codePage(files, lessons, site));
+  }
   return { inputs, lessons, oembeds, sources };
 }
 

@@ -9,7 +9,7 @@
  *   path/file.glsl#name      GLSL function `name` of that shader
  *   ./file.glsl[#name]       a shader in the lesson folder
  */
-import { readFileSync } from 'node:fs';
+import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import hljs from 'highlight.js/lib/core';
 import glsl from 'highlight.js/lib/languages/glsl';
@@ -159,4 +159,43 @@ export function coreSource(root: string, module: string, name: string, where: st
   const code = extractExport(src, name);
   if (!code) throw new Error(`${where}: source "${module}.${name}": ${file} has no "export function ${name}"`);
   return { file, html: hljs.highlight(code, { language: 'typescript' }).value };
+}
+
+/** Folders and top-level files of the repository that the site carries whole, as text (the code page lists them). */
+const CODE_DIRS = ['src', 'lessons', 'tests', 'e2e', 'bench', 'scripts', 'docs', 'public', '.ci'];
+const CODE_TOP = ['README.md', 'package.json', 'tsconfig.json', 'vite.config.ts', 'vitest.config.ts', 'playwright.config.ts', 'LICENSE'];
+const CODE_TEXT = /\.(ts|mjs|js|md|glsl|css|json|webmanifest|svg)$|^run$/;
+/** Build output kept in the tree (git-ignored): generated pages, oEmbed documents, stills. */
+const GENERATED = /^lessons\/[^/]+\/(index\.html|oembed\.json|oembed\/|stills\/)|^e2e\/kit\/[^/]+\.html$|(^|\/)node_modules\//;
+
+/**
+ * Every text file of the course's code, sorted (paths from the root): what
+ * the code page lists, so a copy of the site shows where its code lives
+ * even when it is hosted without a link to the repository.
+ */
+export function repositoryFiles(root: string): string[] {
+  const out: string[] = CODE_TOP.filter((f) => {
+    try {
+      return statSync(join(root, f)).isFile();
+    } catch {
+      return false;
+    }
+  });
+  const walk = (dir: string) => {
+    let entries: string[];
+    try {
+      entries = readdirSync(join(root, dir));
+    } catch {
+      return;
+    }
+    for (const e of entries.sort()) {
+      const rel = `${dir}/${e}`;
+      if (GENERATED.test(rel) || GENERATED.test(`${rel}/`)) continue;
+      const st = statSync(join(root, rel));
+      if (st.isDirectory()) walk(rel);
+      else if (CODE_TEXT.test(e)) out.push(rel);
+    }
+  };
+  for (const d of CODE_DIRS) walk(d);
+  return out.sort();
 }

@@ -37,8 +37,8 @@ describe('kit test pages', () => {
   it('is part of the build only with COURSE_KIT_PAGES=1', () => {
     const root = fixture();
     delete process.env.COURSE_KIT_PAGES;
-    expect(Object.keys(inputsOf(root))).toEqual(['home']);
+    expect(Object.keys(inputsOf(root))).toEqual(['home', 'code']);
     process.env.COURSE_KIT_PAGES = '1';
-    expect(Object.keys(inputsOf(root))).toEqual(['home', 'e2e/kit/demo']);
+    expect(Object.keys(inputsOf(root))).toEqual(['home', 'code', 'e2e/kit/demo']);
   });
 });

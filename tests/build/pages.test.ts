@@ -4,7 +4,9 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { afterAll, describe, expect, it } from 'vitest';
 import { countWords, headingId, renderLessonBody } from '../../src/build/markdown';
+import { repositoryFiles } from '../../src/build/source';
 import {
+  codePage,
   courseBase,
   discoverLessons,
   footer,
@@ -134,10 +136,36 @@ describe('footer', () => {
     expect(f).toContain('<a href="https://example.org/o/r">The source code</a>');
     expect(f).toContain('Licence: <a href="../../LICENSE.txt">MIT</a>');
   });
+  it('links the code page when the site carries its files', () => {
+    expect(footer({ code: true }, '../../')).toContain('<a href="../../code/">The code, file by file</a>');
+    expect(footer({ code: true })).toContain('<a href="./code/">');
+  });
   it("this repository's footer links nothing made up", () => {
     const info = siteInfo(repo);
     const pkg = JSON.parse(readFileSync(join(repo, 'package.json'), 'utf8'));
     expect(info.license).toBe(pkg.license && pkg.license !== 'UNLICENSED' ? pkg.license : undefined);
+  });
+});
+
+describe('the code page', () => {
+  it('lists the code of a course and leaves out what the build generates', () => {
+    const root = course({ a: md('A', 1, 'Text.') });
+    mkdirSync(join(root, 'src', 'core'), { recursive: true });
+    writeFileSync(join(root, 'src', 'core', 'x.ts'), 'export const x = 1;\n');
+    mkdirSync(join(root, 'lessons', 'a', 'stills'), { recursive: true });
+    writeFileSync(join(root, 'lessons', 'a', 'stills', 'f.jpg'), '');
+    writeFileSync(join(root, 'lessons', 'a', 'index.html'), '');
+    writeFileSync(join(root, 'lessons', 'a', 'oembed.json'), '{}');
+    expect(repositoryFiles(root)).toEqual(['lessons/a/lesson.md', 'lessons/a/lesson.ts', 'package.json', 'src/core/x.ts']);
+    const html = codePage(repositoryFiles(root), [], {});
+    expect(html).toContain('<a href="../source/src/core/x.ts.txt">x.ts</a>');
+    expect(html).toContain('<a href="../source/lessons/a/lesson.md.txt">a/lesson.md</a>');
+    expect(html).toContain('4 files');
+  });
+  it('this repository: every file the site carries, each emitted whole', () => {
+    const files = repositoryFiles(repo);
+    for (const f of ['src/core/slerp.ts', 'lessons/slerp/lesson.md', 'tests/layers.test.ts', 'README.md', 'LICENSE', '.ci/run']) expect(files).toContain(f);
+    expect(files.some((f) => /node_modules|\/stills\/|index\.html$/.test(f))).toBe(false);
   });
 });
 
