@@ -16,7 +16,7 @@ import { consume, measure, printGroup, type BenchResult } from './harness';
 // Imported functions are bound to locals: under vitest every use of an
 // imported name is a property read on the module object (a getter), which a
 // bundled page does not pay; three.js methods and gl-matrix get the same treatment.
-const { arcLengthTable, bernstein, bezier, curveLength, tAtArcLength } = interpolation;
+const { arcLengthTable, bernstein, bezier, bezierCubic3, curveLength, tAtArcLength } = interpolation;
 const glBezier = vec3.bezier;
 
 /** This machine is shared and noisy: the best of three medians per implementation. */
@@ -125,6 +125,7 @@ test('interpolation benchmarks', () => {
     results.push(
       best('ours bezier, Float64Array, after shared call sites', (i) => consume(bezier(out, P, 3, tOf(i))[0])),
       best('ours bezier, number[], after shared call sites', (i) => consume(bezier(outArr, arr, 3, tOf(i))[0])),
+      best('ours bezierCubic3 (3D cubic, Float64Array, no dispatch)', (i) => consume(bezierCubic3(out, P, tOf(i))[0])),
       best('three.js CubicBezierCurve3.getPoint', (i) => consume(curve.getPoint(tOf(i), target).x)),
     );
     printWithOverhead('Cubic Bézier point, plain arrays and shared call sites (ns/op)', results);

@@ -217,7 +217,7 @@ test('rotation kernels: ours vs gl-matrix vs three.js (prints only)', () => {
         consume(thOutQ.x);
       }],
     ]),
-    { note: ['validates, normalizes', 'no validation', 'polymorphic now', 'elements: a plain array'] },
+    { note: ['validates, normalizes; copies into a Float64Array first', 'no validation; copies into a Float64Array first', 'after number[] calls: loads still see one kind', 'elements: a plain array'] },
   ]);
 
   groups.push([

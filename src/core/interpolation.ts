@@ -271,7 +271,7 @@ export function bezier<T extends OutArray>(out: T, points: ArrayLike<number>, st
   if (stride >= 1 && stride % 1 === 0) {
     if (points instanceof Float64Array && out instanceof Float64Array) {
       // A 3D cubic, the common case, unrolled: no loop over components (parity with three.js's getPoint).
-      if (stride === 3 && points.length === 12) return deCasteljau3xyzF64(out, points, t) as T;
+      if (stride === 3 && points.length === 12) return bezierCubic3(out, points, t) as T;
       if (Math.floor(points.length / stride) === 4) return deCasteljau3F64(out, points, stride, t) as T;
     } else if (Array.isArray(points) && Array.isArray(out)) {
       if (stride === 3 && points.length === 12) return deCasteljau3xyzArray(out, points, t) as T;
@@ -357,8 +357,14 @@ function cubicComponent(u: number, t: number, v0: number, v1: number, v2: number
   return u * (u * a + t * b) + t * (u * b + t * c); // levels 2 and 3
 }
 
-/** A cubic of 3D points (stride 3, 12 numbers) in a Float64Array, unrolled. */
-function deCasteljau3xyzF64(out: Float64Array, p: Float64Array, t: number): Float64Array {
+/**
+ * A point on a cubic Bézier curve in 3D: what {@link bezier} computes for
+ * four points of stride 3 in a Float64Array (the same bits), without its
+ * dispatch over degrees, strides and array kinds, for hot loops that always
+ * evaluate 3D cubics (as three.js's CubicBezierCurve3 does). No checks:
+ * points must hold 12 numbers. out may alias points. Returns out.
+ */
+export function bezierCubic3(out: Float64Array, p: Float64Array, t: number): Float64Array {
   const u = 1 - t;
   const x = cubicComponent(u, t, p[0], p[3], p[6], p[9]);
   const y = cubicComponent(u, t, p[1], p[4], p[7], p[10]);
@@ -370,7 +376,7 @@ function deCasteljau3xyzF64(out: Float64Array, p: Float64Array, t: number): Floa
   return out;
 }
 
-/** {@link deCasteljau3xyzF64} for plain arrays: a kernel per kind measured faster than one shared by both (a Node loop: 15–21 ns against 21–31 ns). */
+/** {@link bezierCubic3} for plain arrays: a kernel per kind measured faster than one shared by both (a Node loop: 15–21 ns against 21–31 ns). */
 function deCasteljau3xyzArray(out: number[], p: readonly number[], t: number): number[] {
   const u = 1 - t;
   const x = cubicComponent(u, t, p[0], p[3], p[6], p[9]);

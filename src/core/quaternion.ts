@@ -483,13 +483,39 @@ export function isRotationMatrix(m: ArrayLike<number>, tol: number = ROTATION_MA
   return rotationResidualSq(m) <= tol * tol;
 }
 
+/** Where {@link asFloat64Mat3} copies a matrix of another array kind. */
+const MAT3_SCRATCH = new Float64Array(9);
+
+/**
+ * The matrix itself when it is a Float64Array, else its nine entries copied
+ * into a scratch Float64Array: the conversions below then load from one
+ * array kind only. Loads fed both Float64Array and number[] turn polymorphic,
+ * about 1.4× slower (bench/rotation.bench.ts, "two array kinds"); the copy
+ * costs less than that.
+ */
+function asFloat64Mat3(m: ArrayLike<number>): Float64Array {
+  if (m instanceof Float64Array) return m;
+  const c = MAT3_SCRATCH;
+  c[0] = m[0];
+  c[1] = m[1];
+  c[2] = m[2];
+  c[3] = m[3];
+  c[4] = m[4];
+  c[5] = m[5];
+  c[6] = m[6];
+  c[7] = m[7];
+  c[8] = m[8];
+  return c;
+}
+
 /**
  * Quaternion of a rotation matrix without checking it (Shepperd's method, see
  * {@link fromMat3}). For a rotation matrix the result is unit to round-off
  * and has w ≥ 0; for anything else it is meaningless. Use in hot paths where
  * the matrix is known to be a rotation. Returns out.
  */
-export function fromMat3Unchecked(out: Quat, m: ArrayLike<number>): Quat {
+export function fromMat3Unchecked(out: Quat, matrix: ArrayLike<number>): Quat {
+  const m = asFloat64Mat3(matrix);
   const m00 = m[0];
   const m10 = m[1];
   const m20 = m[2];
@@ -602,7 +628,8 @@ export function shepperdCandidates(out: Quat, m: ArrayLike<number>): number {
  * @throws RangeError when m is not a rotation matrix within tol (not
  *   orthogonal, det not 1 e.g. a reflection, or NaN/∞ entries).
  */
-export function fromMat3(out: Quat, m: ArrayLike<number>, tol: number = ROTATION_MATRIX_TOLERANCE): Quat {
+export function fromMat3(out: Quat, matrix: ArrayLike<number>, tol: number = ROTATION_MATRIX_TOLERANCE): Quat {
+  const m = asFloat64Mat3(matrix);
   // One pass over the entries: validation and Shepperd's method share the
   // loads (written out rather than calling the two helpers: about 2× faster).
   const m00 = m[0];

@@ -13,6 +13,7 @@ import {
   arcLengthTableInto,
   bernstein,
   bezier,
+  bezierCubic3,
   bezierDerivative,
   createArcLengthTable,
   curveLength,
@@ -276,6 +277,22 @@ describe('bernstein', () => {
         let sum = 0;
         for (let i = 0; i <= n; i++) sum += bernstein(n, i, t);
         expect(Math.abs(sum - 1)).toBeLessThanOrEqual(EPS64);
+      }),
+      FC_PARAMS,
+    );
+  });
+});
+
+describe('bezierCubic3', () => {
+  test('gives the bits of bezier for 3D cubics, also written over its own points', () => {
+    fc.assert(
+      fc.property(fc.array(coord, { minLength: 12, maxLength: 12 }), unitT, (pts, t) => {
+        const p = Float64Array.from(pts);
+        const general = bezier(new Float64Array(3), Array.from(pts), 3, t);
+        expect(Array.from(bezierCubic3(new Float64Array(3), p, t))).toEqual(Array.from(general));
+        const aliased = Float64Array.from(pts);
+        bezierCubic3(aliased, aliased, t);
+        expect(Array.from(aliased.subarray(0, 3))).toEqual(Array.from(general));
       }),
       FC_PARAMS,
     );

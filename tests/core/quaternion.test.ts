@@ -728,6 +728,14 @@ describe('fromMat3 (Shepperd)', () => {
         expect(rotDiff(back, q)).toBeLessThan(EPS64);
         expectClose(Q.toMat3(new Float64Array(9), back), m, EPS64);
         expectClose(Q.fromMat3Unchecked(Q.create(), m), back, EPS64);
+        // Other array kinds go through a scratch copy: the same bits, and the matrix untouched.
+        for (const other of [Array.from(m), Float32Array.from(m)]) {
+          const before = Array.from(other);
+          const f64 = Float64Array.from(other);
+          expect(Array.from(Q.fromMat3Unchecked(Q.create(), other))).toEqual(Array.from(Q.fromMat3Unchecked(Q.create(), f64)));
+          expect(Array.from(Q.fromMat3(Q.create(), other, 1e-6))).toEqual(Array.from(Q.fromMat3(Q.create(), f64, 1e-6)));
+          expect(Array.from(other)).toEqual(before);
+        }
       }),
       FC_PARAMS,
     );
