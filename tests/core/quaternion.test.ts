@@ -5,26 +5,16 @@ import { Matrix3, Matrix4, Quaternion, Vector3 } from 'three';
 import * as Q from '../../src/core/quaternion';
 import { EPS32, EPS64, FC_PARAMS, SEED, expectClose, maxAbsDiff } from '../helpers/tolerance';
 import { mulberry32 } from '../helpers/rng';
+import { shoemake, unitQuatArb } from '../helpers/quat';
 
 // ---------------------------------------------------------------- helpers
 
 const SQRT1_2 = Math.SQRT1_2;
 
-/** Uniform random unit quaternion (Shoemake) from three numbers in [0, 1]. */
-function shoemake(u1: number, u2: number, u3: number): Float64Array {
-  const r1 = Math.sqrt(1 - u1);
-  const r2 = Math.sqrt(u1);
-  return Q.fromValues(
-    r1 * Math.sin(2 * Math.PI * u2),
-    r1 * Math.cos(2 * Math.PI * u2),
-    r2 * Math.sin(2 * Math.PI * u3),
-    r2 * Math.cos(2 * Math.PI * u3),
-  );
-}
 
 const unit01 = fc.double({ min: 0, max: 1, noNaN: true });
 /** Arbitrary unit quaternion (fast-check biases towards 0/1, i.e. axis-aligned cases). */
-const unitQuat = fc.tuple(unit01, unit01, unit01).map(([a, b, c]) => shoemake(a, b, c));
+const unitQuat = unitQuatArb;
 const coord = fc.double({ min: -10, max: 10, noNaN: true });
 const point = fc.tuple(coord, coord, coord).map((p) => Float64Array.from(p));
 /** Arbitrary quaternion of norm in [0.1, 10] (not unit). */

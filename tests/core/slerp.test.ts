@@ -19,21 +19,12 @@ import {
 } from '../../src/core/slerp';
 import { EPS32, EPS64, FC_PARAMS, SEED, expectClose, maxAbsDiff } from '../helpers/tolerance';
 import { mulberry32 } from '../helpers/rng';
+import { shoemake, unitQuatArb } from '../helpers/quat';
 
 // ---------------------------------------------------------------- helpers
 
-function shoemake(u1: number, u2: number, u3: number): Float64Array {
-  const r1 = Math.sqrt(1 - u1);
-  const r2 = Math.sqrt(u1);
-  return Q.fromValues(
-    r1 * Math.sin(2 * Math.PI * u2),
-    r1 * Math.cos(2 * Math.PI * u2),
-    r2 * Math.sin(2 * Math.PI * u3),
-    r2 * Math.cos(2 * Math.PI * u3),
-  );
-}
 const unit01 = fc.double({ min: 0, max: 1, noNaN: true });
-const unitQuat = fc.tuple(unit01, unit01, unit01).map(([a, b, c]) => shoemake(a, b, c));
+const unitQuat = unitQuatArb;
 /** Pairs of unit quaternions not (anti)parallel, so the plane through them is well defined. */
 const generalPair = fc.tuple(unitQuat, unitQuat).filter(([a, b]) => Math.abs(Q.dot(a, b)) < 1 - 1e-6);
 const tArb = fc.double({ min: 0, max: 1, noNaN: true });

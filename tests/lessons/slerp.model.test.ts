@@ -11,6 +11,7 @@ import * as Q from '../../src/core/quaternion';
 import { angleBetween, dot } from '../../src/core/quaternion';
 import { axisOf, deg, endpoints, quatNormAt, startOrientation, START_OPTIONS } from '../../lessons/slerp/model';
 import { EPS64, FC_PARAMS, SEED, expectClose } from '../helpers/tolerance';
+import { shoemake, unitQuatArb } from '../helpers/quat';
 
 const starts = fc.constantFrom(...Object.keys(START_OPTIONS));
 const keys = (p: { angle: number; axisAz: number; axisEl: number; start: string }) => {
@@ -86,13 +87,8 @@ describe('deg', () => {
 });
 
 // quatNormAt moved here from src/core/slerp.ts: only the plots and readouts need it.
-function shoemake(u1: number, u2: number, u3: number): Float64Array {
-  const r1 = Math.sqrt(1 - u1);
-  const r2 = Math.sqrt(u1);
-  return Q.fromValues(r1 * Math.sin(2 * Math.PI * u2), r1 * Math.cos(2 * Math.PI * u2), r2 * Math.sin(2 * Math.PI * u3), r2 * Math.cos(2 * Math.PI * u3));
-}
 const unit01 = fc.double({ min: 0, max: 1, noNaN: true });
-const unitQuat = fc.tuple(unit01, unit01, unit01).map(([a, b, c]) => shoemake(a, b, c));
+const unitQuat = unitQuatArb;
 const tArb = fc.double({ min: 0, max: 1, noNaN: true });
 const neg = (q: ArrayLike<number>) => Q.scale(Q.create(), q, -1) as Float64Array;
 
