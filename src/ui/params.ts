@@ -5,6 +5,7 @@
  *
  * Pure (no DOM): the validation is unit-tested in Node.
  */
+import { formatNumber } from './format';
 
 export interface RangeParam {
   type: 'range';
@@ -249,7 +250,8 @@ export function displayValue(spec: ParamSpec, value: unknown): string {
   switch (spec.type) {
     case 'range': {
       const digits = spec.digits ?? stepDigits(spec.step);
-      return `${(value as number).toFixed(digits)}${spec.unit ?? ''}`;
+      // A true minus sign, as every readout writes it (format.ts).
+      return `${formatNumber(value as number, digits)}${spec.unit ?? ''}`;
     }
     case 'select':
       return spec.options[value as string] ?? String(value);
