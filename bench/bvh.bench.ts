@@ -19,7 +19,7 @@
  */
 import { test } from 'vitest';
 import { DoubleSide, Matrix4, Quaternion, Ray, TorusGeometry, TorusKnotGeometry, Vector3 } from 'three';
-import { CENTER, MeshBVH } from 'three-mesh-bvh';
+import { CENTER, ExtendedTriangle, MeshBVH } from 'three-mesh-bvh';
 import * as B from '../src/core/bvh';
 import * as T from '../src/core/triangle';
 import { mulberry32 } from '../tests/helpers/rng';
@@ -186,8 +186,23 @@ test('BVH: ours vs three-mesh-bvh (prints only)', () => {
       consume(s);
     }, 5));
   }
+  // three-mesh-bvh's other way in: bvhcast, its dual-tree traversal, with a triangle callback.
+  const castTriangles = { intersectsTriangles: (t1: ExtendedTriangle, t2: ExtendedTriangle) => t1.intersectsTriangle(t2) };
+  let castDisagree = 0;
+  for (let i = 0; i < NP; i++) {
+    if (theirBvhA.bvhcast(theirKnotB.boundsTree as MeshBVH, threeMats[i], castTriangles) !== intersectsBVH(oursKnot, oursKnot, mats[i])) castDisagree++;
+  }
+  const pairCast: number[] = [];
+  for (let pass = 0; pass < PASSES; pass++) {
+    pairCast.push(timeCalls(() => {
+      let s = 0;
+      for (let i = 0; i < NP; i++) if (theirBvhA.bvhcast(theirKnotB.boundsTree as MeshBVH, threeMats[i], castTriangles)) s++;
+      consume(s);
+    }, 5));
+  }
   const pairUsOurs = (Math.min(...pairOurs) * 1e3) / NP;
   const pairUsTheirs = (Math.min(...pairTheirs) * 1e3) / NP;
+  const pairUsCast = (Math.min(...pairCast) * 1e3) / NP;
 
   // ------------------------------------------------------------ ours with SAH, for the lesson's comparison
   // Build time, and the work per ray counted by traceRaycast (deterministic,
@@ -265,11 +280,11 @@ test('BVH: ours vs three-mesh-bvh (prints only)', () => {
     { 'ratio ours / theirs': [ratio(rayNsOurs, rayNsTheirs), ''], 'brute force ns/ray (3 rays)': [bruteRayNs.toFixed(0), ''] },
   );
   printGroup(
-    `3. mesh against mesh: TorusKnotGeometry(1.5, 0.4, 200, 30), ${knotTris} triangles, against itself under ${NP} rigid placements (${pairHits} intersect; ${pairDisagree} disagree); µs per query`,
-    results(pairUsOurs, pairUsTheirs),
+    `3. mesh against mesh: TorusKnotGeometry(1.5, 0.4, 200, 30), ${knotTris} triangles, against itself under ${NP} rigid placements (${pairHits} intersect; intersectsGeometry disagrees ${pairDisagree}, bvhcast ${castDisagree}); µs per query`,
+    [...results(pairUsOurs, pairUsTheirs), { name: 'three-mesh-bvh 0.9.17 bvhcast + intersectsTriangle', nsPerOp: pairUsCast }],
     {
-      'ratio ours / theirs': [ratio(pairUsOurs, pairUsTheirs), ''],
-      'brute force ms/query (all pairs, extrapolated)': [brutePairMs.toFixed(0), ''],
+      'ratio ours / theirs': [ratio(pairUsOurs, pairUsTheirs), '', ratio(pairUsOurs, pairUsCast)],
+      'brute force ms/query (all pairs, extrapolated)': [brutePairMs.toFixed(0), '', ''],
     },
   );
   printGroup(
