@@ -12,7 +12,6 @@ import { shoemake, unitQuatArb } from '../helpers/quat';
 
 // ---------------------------------------------------------------- helpers
 
-const unit01 = fc.double({ min: 0, max: 1, noNaN: true });
 const coord = fc.double({ min: -10, max: 10, noNaN: true });
 const unitQuat = unitQuatArb;
 const vec = fc.tuple(coord, coord, coord).map(([x, y, z]) => V.fromValues(x, y, z));

@@ -11,8 +11,6 @@ import { shoemake, unitQuatArb } from '../helpers/quat';
 
 const SQRT1_2 = Math.SQRT1_2;
 
-
-const unit01 = fc.double({ min: 0, max: 1, noNaN: true });
 /** Arbitrary unit quaternion (fast-check biases towards 0/1, i.e. axis-aligned cases). */
 const unitQuat = unitQuatArb;
 const coord = fc.double({ min: -10, max: 10, noNaN: true });

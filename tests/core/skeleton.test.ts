@@ -2,7 +2,6 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { Bone, Matrix4 } from 'three';
 import * as M4 from '../../src/core/mat4';
-import * as Q from '../../src/core/quaternion';
 import * as V from '../../src/core/vec3';
 import {
   checkParents,

@@ -11,7 +11,7 @@ import * as Q from '../../src/core/quaternion';
 import { angleBetween, dot } from '../../src/core/quaternion';
 import { axisOf, deg, endpoints, quatNormAt, startOrientation, START_OPTIONS } from '../../lessons/slerp/model';
 import { EPS64, FC_PARAMS, SEED, expectClose } from '../helpers/tolerance';
-import { shoemake, unitQuatArb } from '../helpers/quat';
+import { unitQuatArb } from '../helpers/quat';
 
 const starts = fc.constantFrom(...Object.keys(START_OPTIONS));
 const keys = (p: { angle: number; axisAz: number; axisEl: number; start: string }) => {
@@ -87,7 +87,6 @@ describe('deg', () => {
 });
 
 // quatNormAt moved here from src/core/slerp.ts: only the plots and readouts need it.
-const unit01 = fc.double({ min: 0, max: 1, noNaN: true });
 const unitQuat = unitQuatArb;
 const tArb = fc.double({ min: 0, max: 1, noNaN: true });
 const neg = (q: ArrayLike<number>) => Q.scale(Q.create(), q, -1) as Float64Array;
