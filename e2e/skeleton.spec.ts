@@ -28,12 +28,12 @@ test.describe('lesson skeleton', () => {
     await test.step('θ₀ = θ₁ = 90°: the tip is at (−1.4, 1); the slides’ recursion leaves it at (2.4, 0), as if nothing turned', async () => {
       await openLesson(page, `${URL}?theta0=90&theta1=90&theta2=0`, { reveal: false });
       expect(await readout(page, 'chain', 'tip p₃')).toBe('(−1.40, 1.00)');
-      expect(await readout(page, 'chain', 'slides: M₃')).toBe('(2.40, 0.00)');
+      expect(await readout(page, 'chain', 'slides’ recursion: M₃')).toBe('(2.40, 0.00)');
       expect(await readout(page, 'chain', 'distance between them')).toBe(Math.hypot(3.8, 1).toFixed(3));
       // Only the root turned: the recursion never applies R₀, so its tip stays on the x axis.
       await set(page, { theta1: 0 });
       expect(await readout(page, 'chain', 'tip p₃')).toBe('(0.00, 2.40)');
-      expect(await readout(page, 'chain', 'slides: M₃')).toBe('(2.40, 0.00)');
+      expect(await readout(page, 'chain', 'slides’ recursion: M₃')).toBe('(2.40, 0.00)');
       await set(page, { theta0: 0 });
       expect(await readout(page, 'chain', 'distance between them')).toBe('0.000');
       await expect(page.locator('figure[data-figure="chain"] .readout.emphasis')).toHaveCount(0);

@@ -3,7 +3,7 @@
  * math is src/core/skeleton.ts (forward kinematics, skinning matrices); the
  * chain's local matrices and the slides' form are in ./model.ts.
  */
-import { DEG } from '../../src/core/angles';
+import { DEG, wrapDegrees } from '../../src/core/angles';
 import { forwardKinematics } from '../../src/core/skeleton';
 import { JOINT, JOINT_LABELS, jointIndex, type JointName } from '../../src/render/character';
 import { formatNumber } from '../../src/ui/format';
@@ -84,7 +84,7 @@ export default defineLesson({
     chain: {
       title: 'A chain of three bones in the plane',
       description:
-        'Joints p0 to p3 in a plane, each joint with a small frame: its local x axis (orange) along the bone to its child, its local y axis (green). Each slider turns one joint about its own z axis, and everything after it in the chain follows. With the checkbox on, purple rings show where the slides’ recursion p_j = M_j · p_{j−1} would put the joints: at the rest pose they agree, as soon as a joint turns they part.',
+        'Joints p0 to p3 in a plane, each joint with a small frame: its local x axis (orange) along its bone (for the tip p3, along the last bone), its local y axis (green). Each slider turns one joint about its own z axis, and everything after it in the chain follows. With the checkbox on, purple rings show where the slides’ recursion p_j = M_j · p_{j−1} would put the joints: at the rest pose they agree, as soon as a joint turns they part.',
       controls: ['theta0', 'theta1', 'theta2', 'slideForm'],
       scene: createChainScene,
       readouts: (p) => {
@@ -92,9 +92,9 @@ export default defineLesson({
         const gap = tipGap(s.right, s.slide);
         return [
           { label: 'tip p₃ = M₀M₁M₂M₃ · 0', value: point(s.right, 3) },
-          { label: 'slides: M₃ · p₂′', value: point(s.slide, 3) },
+          { label: 'slides’ recursion: M₃ · p₂', value: point(s.slide, 3) },
           { label: 'distance between them', value: formatNumber(gap, 3), emphasis: gap > 1e-9 },
-          { label: 'angle of bone 2 in the world', value: `${formatNumber(p.theta0 + p.theta1 + p.theta2, 0)}°` },
+          { label: 'angle of bone 2 in the world', value: `${formatNumber(wrapDegrees(p.theta0 + p.theta1 + p.theta2), 0)}°` },
         ];
       },
     },

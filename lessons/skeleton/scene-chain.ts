@@ -79,7 +79,7 @@ export function createChainScene(ctx: SceneContext<P>) {
             // Left of the ring when the right edge is near, so the label stays in the view.
             const px = view.px(slide[k]);
             const dx = px + SLIDE_LABEL_PX > view.x + view.width ? -SLIDE_LABEL_PX - 8 : 8;
-            labels.at(view, 'slides: M₃ · p₂′', slide[k], slide[k + 1], 0, dx, 4, 'muted');
+            labels.at(view, 'slides’ recursion: M₃ · p₂', slide[k], slide[k + 1], 0, dx, 4, 'muted');
           }
         }
         labels.heading(view, 'pⱼ = M₀ M₁ ⋯ Mⱼ · 0', p.slideForm ? 'rings: the slides’ Mⱼ · pⱼ₋₁' : 'frames: x orange, y green');
