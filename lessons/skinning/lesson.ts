@@ -60,7 +60,7 @@ export default defineLesson({
     rigid: {
       title: 'Rigid and soft skinning at the elbow',
       description:
-        'The left arm of a small character, twice, in the same pose. Left: rigid skinning, every vertex moves with the one joint whose bone is nearest, so at a bent elbow the forearm’s tube cuts into the upper arm’s and leaves a sharp crease. Right: soft skinning, every vertex blends the motions of its two nearest bones with weights that sum to one, so the skin bends smoothly round the elbow. The sliders raise the arms and bend the elbows; drag or use the arrow keys to turn the views.',
+        'The left arm of a small character, twice, in the same pose. Left: rigid skinning, every vertex moves with the nearest bone of its own limb, so at a bent elbow the forearm’s tube cuts into the upper arm’s and leaves a sharp crease. Right: soft skinning, every vertex blends the motions of its two nearest bones with weights that sum to one, so the skin bends smoothly round the elbow. The sliders raise the arms and bend the elbows; drag or use the arrow keys to turn the views.',
       controls: ['arm', 'elbow'],
       scene: createRigidScene,
     },
@@ -80,7 +80,7 @@ export default defineLesson({
           { label: `vertex ${v} (${LIMB_LABELS[c.mesh.limb[v]]}): its joints j(k) and weights w_k`, value: list.join(' · ') },
           { label: 'Σ w_k', value: formatNumber(sum, 3) },
           { label: `weight of the ${JOINT_LABELS[jointIndex(p.joint)]} here`, value: formatNumber(weightOf(inf, v, jointIndex(p.joint)), 3) },
-          { label: 'vertices weighted across branches', value: `${leaks} of ${VERTICES}`, emphasis: leaks > VERTICES / 10 },
+          { label: 'vertices weighted across branches (torso skin may share a shoulder or hip)', value: `${leaks} of ${VERTICES}`, emphasis: leaks > VERTICES / 10 },
         ];
       },
     },
