@@ -1,0 +1,118 @@
+/**
+ * Linear blend against dual quaternion skinning: the schema and the wiring
+ * of the two figures (a twisted limb and a bent elbow, both skinned on the
+ * GPU). The math is in src/core/skinning.ts and src/core/dualquat.ts; the
+ * limb and its measurements in ./model.ts.
+ */
+import { DEG } from '../../src/core/angles';
+import { lbsRadiusRatio } from '../../src/core/skinning';
+import { css, palette } from '../../src/render/theme';
+import { formatDegrees, formatNumber } from '../../src/ui/format';
+import { defineLesson, type PlotSeries } from '../../src/ui/lesson';
+import { angleParam } from '../../src/ui/param-builders';
+import type { ParamValues } from '../../src/ui/params';
+import { dqsJointTurn, measure, radiusCurves, volumeCurves } from './model';
+import { createCharacterScene } from './scene-character';
+import { createLimbScene } from './scene-limb';
+
+const params = {
+  twist: angleParam('Twist of the second bone', 170, { min: 0, max: 360 }),
+  bend: angleParam('Bend at the joint', 0, { min: 0, max: 150 }),
+  elbow: angleParam('Elbow bend', 100, { min: 0, max: 150 }),
+  width: { type: 'range', label: 'Width of the blend zone', min: 0, max: 4, step: 0.1, default: 1.6, digits: 1 },
+  armTwist: angleParam('Twist of the forearms', 150, { min: 0, max: 180 }),
+  armBend: angleParam('Bend of the elbows', 30, { min: 0, max: 120 }),
+  show: { type: 'select', label: 'Show', options: { both: 'both, side by side', lbs: 'LBS only', dqs: 'DQS only' }, default: 'both' },
+} as const;
+
+export type Params = ParamValues<typeof params>;
+
+const LBS = css(palette.vermillion);
+const DQS = css(palette.blue);
+const radiusSeries: PlotSeries[] = [
+  { label: 'LBS formula √(1 − 2w(1−w)(1 − cos θ)), w = ½', color: LBS },
+  { label: 'LBS measured (CPU skinLBS)', color: css(palette.ink), dash: true },
+  { label: 'DQS measured (CPU skinDQS)', color: DQS },
+];
+const volumeSeries: PlotSeries[] = [
+  { label: 'LBS', color: LBS },
+  { label: 'DQS', color: DQS },
+];
+
+const ratio = (x: number) => formatNumber(x, 3);
+
+export default defineLesson({
+  id: 'lbs-vs-dqs',
+  params,
+  figures: {
+    twist: {
+      title: 'A twisted limb under LBS and DQS, skinned on the GPU',
+      description:
+        'A striped cylinder with two bones meeting at its middle. The second bone twists about the limb axis and can also bend. Left, linear blend skinning: as the twist nears 180 degrees the middle of the limb pinches to a point, like the twisted ends of a candy wrapper. Right, dual quaternion skinning: the cross-section keeps its size at every twist. A plot shows the radius of the cross-section at the joint against the twist angle: the LBS formula, the radius measured on the skinned mesh, and DQS at 1.',
+      controls: ['twist', 'bend', 'width', 'show'],
+      scene: createLimbScene('twist'),
+      plots: [
+        {
+          id: 'joint-radius',
+          title: 'Radius of the joint’s cross-section against the twist',
+          x: { label: 'twist θ', unit: '°' },
+          y: { label: 'r′/r' },
+          series: radiusSeries,
+          data: (p) => radiusCurves(p.width, p.bend),
+          cursor: (p) => p.twist,
+          summary: (p) =>
+            `At a twist of ${formatDegrees(p.twist)} LBS shrinks the joint to ${ratio(lbsRadiusRatio(0.5, p.twist * DEG))} of its radius (the curve touches 0 at 180°); DQS keeps 1 at every twist.` +
+            (p.bend > 0 ? ' With a bend the measured LBS curve falls below the formula, which is for a twist alone.' : ''),
+        },
+      ],
+      readouts: (p) => {
+        const m = measure(p.width, p.twist, p.bend);
+        return [
+          { label: 'LBS r′/r, formula (w = ½, twist alone)', value: ratio(lbsRadiusRatio(0.5, p.twist * DEG)) },
+          { label: 'LBS r′/r, measured (CPU)', value: ratio(m.lbs.radius), emphasis: m.lbs.radius < 0.5 },
+          { label: 'DQS r′/r, measured (CPU)', value: ratio(m.dqs.radius) },
+          { label: 'DQS turns the joint ring by (twist alone)', value: formatDegrees(dqsJointTurn(p.twist), 1) },
+        ];
+      },
+    },
+    elbow: {
+      title: 'A bent elbow under LBS and DQS, skinned on the GPU',
+      description:
+        'The same limb seen from the side, its second bone bent upwards at the joint. Left, linear blend skinning: the joint thins and the limb loses volume on the inside of the bend. Right, dual quaternion skinning: the cross-section keeps its size, the volume stays almost constant, and the outside of the elbow bulges beyond the tube. A plot shows the volume of the skinned limb, as a fraction of its rest volume, against the bend angle for both methods.',
+      controls: ['elbow', 'width', 'show'],
+      scene: createLimbScene('elbow'),
+      plots: [
+        {
+          id: 'volume',
+          title: 'Volume of the skinned limb / rest volume, against the bend',
+          x: { label: 'bend', unit: '°' },
+          y: { label: 'V′/V' },
+          series: volumeSeries,
+          data: (p) => volumeCurves(p.width),
+          cursor: (p) => p.elbow,
+          summary: (p) => {
+            const m = measure(p.width, 0, p.elbow);
+            return `At a bend of ${formatDegrees(p.elbow)} LBS keeps ${ratio(m.lbs.volume)} of the volume and DQS ${ratio(m.dqs.volume)}.`;
+          },
+        },
+      ],
+      readouts: (p) => {
+        const m = measure(p.width, 0, p.elbow);
+        return [
+          { label: 'LBS volume / rest', value: ratio(m.lbs.volume), emphasis: m.lbs.volume < 0.97 },
+          { label: 'DQS volume / rest', value: ratio(m.dqs.volume) },
+          { label: 'LBS joint r′/r', value: ratio(m.lbs.radius) },
+          { label: 'DQS joint r′/r', value: ratio(m.dqs.radius) },
+          { label: 'Largest bulge beyond the tube, LBS / DQS', value: `${ratio(m.lbs.bulge)} r / ${ratio(m.dqs.bulge)} r` },
+        ];
+      },
+    },
+    character: {
+      title: 'The small character with twisted forearms, LBS against DQS on the GPU',
+      description:
+        'The small character of the skeleton lessons, arms spread, weights from the two nearest bones. Both forearms twist about their own bones and the elbows bend. Left, linear blend skinning: the elbows thin and, near a half turn of twist, pinch. Right, dual quaternion skinning: the elbows keep their thickness.',
+      controls: ['armTwist', 'armBend'],
+      scene: createCharacterScene,
+    },
+  },
+});
