@@ -48,7 +48,7 @@ export default defineLesson({
     twist: {
       title: 'A twisted limb under LBS and DQS, skinned on the GPU',
       description:
-        'A striped cylinder with two bones meeting at its middle. The second bone twists about the limb axis and can also bend. Left, linear blend skinning: as the twist nears 180 degrees the middle of the limb pinches to a point, like the twisted ends of a candy wrapper. Right, dual quaternion skinning: the cross-section keeps its size at every twist. A plot shows the radius of the cross-section at the joint against the twist angle: the LBS formula, the radius measured on the skinned mesh, and DQS at 1.',
+        'A striped cylinder with two bones meeting at its middle. The second bone twists about the limb axis and can also bend. In the LBS view, linear blend skinning: as the twist nears 180 degrees (with no bend) the middle of the limb pinches to a point, like the twisted ends of a candy wrapper. In the DQS view, dual quaternion skinning: the cross-section keeps its size at every twist. A plot shows the radius of the cross-section at the joint against the twist angle: the LBS formula, the radius measured on the skinned mesh, and DQS at 1.',
       controls: ['twist', 'bend', 'width', 'show'],
       scene: createLimbScene('twist'),
       plots: [
@@ -62,7 +62,7 @@ export default defineLesson({
           cursor: (p) => p.twist,
           summary: (p) =>
             `At a twist of ${formatDegrees(p.twist)} LBS shrinks the joint to ${ratio(lbsRadiusRatio(0.5, p.twist * DEG))} of its radius (the curve touches 0 at 180°); DQS keeps 1 at every twist.` +
-            (p.bend > 0 ? ' With a bend the measured LBS curve falls below the formula, which is for a twist alone.' : ''),
+            (p.bend > 0 ? ' With a bend the measured LBS curve leaves the formula, which is for a twist alone: below it up to about 90°, above it beyond, where the bent ring no longer closes.' : ''),
         },
       ],
       readouts: (p) => {
@@ -78,7 +78,7 @@ export default defineLesson({
     elbow: {
       title: 'A bent elbow under LBS and DQS, skinned on the GPU',
       description:
-        'The same limb seen from the side, its second bone bent upwards at the joint. Left, linear blend skinning: the joint thins and the limb loses volume on the inside of the bend. Right, dual quaternion skinning: the cross-section keeps its size, the volume stays almost constant, and the outside of the elbow bulges beyond the tube. A plot shows the volume of the skinned limb, as a fraction of its rest volume, against the bend angle for both methods.',
+        'The same limb seen from the side, its second bone bent upwards at the joint. In the LBS view, linear blend skinning: the joint thins and the limb loses volume on the inside of the bend. In the DQS view, dual quaternion skinning: the cross-section keeps its size, the volume stays almost constant, and the outside of the elbow bulges beyond the tube. A plot shows the volume of the skinned limb, as a fraction of its rest volume, against the bend angle for both methods.',
       controls: ['elbow', 'width', 'show'],
       scene: createLimbScene('elbow'),
       plots: [
@@ -110,7 +110,7 @@ export default defineLesson({
     character: {
       title: 'The small character with twisted forearms, LBS against DQS on the GPU',
       description:
-        'The small character of the skeleton lessons, arms spread, weights from the two nearest bones. Both forearms twist about their own bones and the elbows bend. Left, linear blend skinning: the elbows thin and, near a half turn of twist, pinch. Right, dual quaternion skinning: the elbows keep their thickness.',
+        'The small character of the skeleton lessons, arms spread, weights from the two nearest bones. Both forearms twist about their own bones and the elbows bend. In the LBS view, linear blend skinning: the elbows thin and, near a half turn of twist, pinch. In the DQS view, dual quaternion skinning: the elbows keep their thickness.',
       controls: ['armTwist', 'armBend'],
       scene: createCharacterScene,
     },

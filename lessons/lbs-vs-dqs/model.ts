@@ -4,7 +4,7 @@
  * from the twist and bend sliders, and the measurements the figures show
  * (the radius of the joint's cross-section, the enclosed volume). The
  * skinning itself is src/core/skinning.ts (CPU) and
- * src/render/gpu/skin.glsl (GPU).
+ * src/render/gpu/skinning.glsl (GPU).
  */
 import { DEG } from '../../src/core/angles';
 import { dualQuatsFromMatrices, lbsRadiusRatio, skinDQS, skinLBS } from '../../src/core/skinning';

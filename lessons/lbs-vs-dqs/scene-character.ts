@@ -88,13 +88,16 @@ export function createCharacterScene(ctx: SceneContext<Params>) {
         views[0].layout(s.first.x, s.first.y, s.first.width, s.first.height);
         views[1].layout(s.second.x, s.second.y, s.second.width, s.second.height);
       },
-      draw(p) {
-        // Mirror images: the right arm's local axes point the other way along x.
-        setJointRotation(rotations, JOINT.leftElbow, p.armBend * DEG, 0, p.armTwist * DEG);
-        setJointRotation(rotations, JOINT.rightElbow, -p.armBend * DEG, 0, -p.armTwist * DEG);
-        poseLocal(local, rig, rotations);
-        forwardKinematics(world, rig.parents, local);
-        bones.set(skinningMatrices(skinning, world, rig.inverseBind));
+      draw(p, changed) {
+        // The pose only when it changed (an orbit redraws without it).
+        if (changed === null || changed.has('armBend') || changed.has('armTwist')) {
+          // Mirror images: the right arm's local axes point the other way along x.
+          setJointRotation(rotations, JOINT.leftElbow, p.armBend * DEG, 0, p.armTwist * DEG);
+          setJointRotation(rotations, JOINT.rightElbow, -p.armBend * DEG, 0, -p.armTwist * DEG);
+          poseLocal(local, rig, rotations);
+          forwardKinematics(world, rig.parents, local);
+          bones.set(skinningMatrices(skinning, world, rig.inverseBind));
+        }
         for (const q of panels) kit.labels.heading(q.view, METHOD_NAME[q.method]);
       },
     };

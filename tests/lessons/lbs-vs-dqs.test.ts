@@ -220,8 +220,8 @@ describe('lbs-vs-dqs: the questions', () => {
     for (let i = 0; i < 4; i++) expect(qt[4 + i]).toBeCloseTo(half[i], 12);
   });
 
-  it('the 8-number norm slip lands the vertex at x = 1', () => {
-    expectWithin(wrongNormTranslation(2), numeric('A vertex at the origin has all its weight on one bone'));
+  it('the 8-number norm slip lands the vertex at x = 0.8', () => {
+    expectWithin(wrongNormTranslation(4), numeric('A vertex at the origin has all its weight on one bone'));
   });
 
   it('antipodality: with weights 0.6 / 0.4 and a dot product −0.3, B is negated (blend gives the same as negating B by hand)', () => {
