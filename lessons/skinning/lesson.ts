@@ -60,7 +60,7 @@ export default defineLesson({
     rigid: {
       title: 'Rigid and soft skinning at the elbow',
       description:
-        'The left arm of a small character, twice, in the same pose. Left: rigid skinning, every vertex moves with the nearest bone of its own limb, so at a bent elbow the forearm’s tube cuts into the upper arm’s and leaves a sharp crease. Right: soft skinning, every vertex blends the motions of its two nearest bones with weights that sum to one, so the skin bends smoothly round the elbow. The sliders raise the arms and bend the elbows; drag or use the arrow keys to turn the views.',
+        'The left arm of a small character, twice, in the same pose. First, rigid skinning: every vertex moves with the nearest bone of its own limb, so at a bent elbow the forearm’s tube cuts into the upper arm’s and leaves a sharp crease. Second, soft skinning: every vertex blends the motions of its two nearest bones with weights that sum to one, so the skin bends smoothly round the elbow. The sliders raise the arms and bend the elbows; drag or use the arrow keys to turn the views.',
       controls: ['arm', 'elbow'],
       scene: createRigidScene,
     },
