@@ -4,8 +4,10 @@
  *
  *   1. the core against its peers (three.js, gl-matrix) in the same run: bench/*.bench.ts
  *   2. every lesson page in headless Chromium with software GL: the median
- *      frame time at 960×540 while it animates, and the gzipped size of the
- *      JavaScript the page loads (targets: ≤ 33 ms, ≤ 200 KB)
+ *      frame time at 960×540 while it plays (or while its first slider is
+ *      dragged, one value a frame), and the gzipped size of the
+ *      JavaScript the page loads (targets: ≤ 33 ms, ≤ 200 KB); and GPU LBS
+ *      against GPU DQS skinning on the same figure (aim: DQS ≤ 1.1× LBS)
  *
  * `npm run bench -- core` or `-- pages` runs one part.
  */
@@ -57,10 +59,34 @@ if (!only || only === 'pages') {
         host.style.aspectRatio = 'auto';
         await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
       }
+      // A figure with a clock plays; one without is driven as a reader drags its first slider:
+      // every frame sets that parameter to a new value, so every frame redraws.
       const play = document.querySelector('.transport-play');
+      const slider = play ? null : document.querySelector('.figure-side input[type="range"][data-param]');
       if (play && play.getAttribute('aria-pressed') !== 'true') play.click();
+      const lo = slider ? Number(slider.min) : 0;
+      const hi = slider ? Number(slider.max) : 0;
+      let step = 0;
+      const drive = () => {
+        if (!slider) return;
+        step++;
+        // A triangle wave over the middle half of the range, 40 frames a period.
+        const phase = (step % 40) / 20;
+        const u = phase < 1 ? phase : 2 - phase;
+        hook.setParam(slider.dataset.param, lo + (hi - lo) * (0.25 + 0.5 * u));
+      };
       // Let it warm up, then time animation frames.
-      await new Promise((r) => setTimeout(r, 500));
+      const warm = performance.now();
+      await new Promise((resolve) => {
+        const tick = (now) => {
+          drive();
+          if (now - warm < 500) requestAnimationFrame(tick);
+          else resolve();
+        };
+        requestAnimationFrame(tick);
+      });
+      const figId = Object.keys(hook.info().figures)[0];
+      const rendersBefore = hook.info().figures[figId]?.frameMs.count ?? 0;
       const intervals = [];
       let last = performance.now();
       const t0 = last;
@@ -68,6 +94,7 @@ if (!only || only === 'pages') {
         const tick = (now) => {
           intervals.push(now - last);
           last = now;
+          drive();
           if (now - t0 < ms) requestAnimationFrame(tick);
           else resolve();
         };
@@ -75,8 +102,10 @@ if (!only || only === 'pages') {
       });
       intervals.sort((a, b) => a - b);
       const info = hook.info();
-      const fig = Object.values(info.figures)[0];
+      const fig = info.figures[figId];
       return {
+        mode: play ? 'playing' : slider ? `dragging ${slider.dataset.param}` : 'still',
+        renders: (fig?.frameMs.count ?? 0) - rendersBefore,
         frameMs: intervals[intervals.length >> 1],
         frames: intervals.length,
         renderMs: fig?.frameMs.median ?? NaN,
@@ -94,14 +123,53 @@ if (!only || only === 'pages') {
     rows.push({ slug, ...result, rawKB: raw / 1024, gzKB: gz / 1024 });
     await page.close();
   }
+  // GPU skinning, LBS against DQS: the twist figure alone with one method shown, turned by the
+  // arrow keys for ORBIT_FRAMES frames (the pose is unchanged, so only the vertex shaders differ).
+  const skinRows = [];
+  const ORBIT_FRAMES = 150;
+  if (lessons.includes('lbs-vs-dqs')) {
+    for (let pass = 0; pass < 3; pass++) {
+      for (const show of ['lbs', 'dqs']) {
+        const page = await browser.newPage({ viewport: { width: 1600, height: 1000 }, deviceScaleFactor: 1 });
+        await page.goto(`${server.url}lessons/lbs-vs-dqs/?embed=1&figure=twist&show=${show}`);
+        await page.evaluate(() => window.__lesson.ready);
+        const ms = await page.evaluate(async (frames) => {
+          const hook = window.__lesson;
+          const canvas = document.querySelector('.figure-stage canvas');
+          const host = canvas.parentElement;
+          host.style.width = '960px';
+          host.style.height = '540px';
+          host.style.aspectRatio = 'auto';
+          await hook.frame();
+          const key = (k) => canvas.dispatchEvent(new KeyboardEvent('keydown', { key: k, bubbles: true }));
+          for (let i = 0; i < 10; i++) { key('ArrowLeft'); await hook.frame(); }
+          const t0 = performance.now();
+          for (let i = 0; i < frames; i++) { key(i % 40 < 20 ? 'ArrowLeft' : 'ArrowRight'); await hook.frame(); }
+          return (performance.now() - t0) / frames;
+        }, ORBIT_FRAMES);
+        skinRows.push({ show, pass, ms });
+        await page.close();
+      }
+    }
+  }
   await browser.close();
   await server.close();
+  if (skinRows.length) {
+    const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
+    const lbs = median(skinRows.filter((r) => r.show === 'lbs').map((r) => r.ms));
+    const dqs = median(skinRows.filter((r) => r.show === 'dqs').map((r) => r.ms));
+    console.log(`\n## GPU skinning in headless Chromium, software GL: the lbs-vs-dqs twist figure at 960×540, one method shown, ${ORBIT_FRAMES} orbit frames, median of 3 runs`);
+    console.log('| method | ms per frame | ratio to LBS (aim ≤ 1.10) |');
+    console.log('|---|---|---|');
+    console.log(`| GPU LBS | ${lbs.toFixed(1)} | 1.00 |`);
+    console.log(`| GPU DQS | ${dqs.toFixed(1)} | ${(dqs / lbs).toFixed(2)} |`);
+  }
   console.log('\n## Lesson pages in headless Chromium, software GL (SwiftShader), 960×540 embed view, animating');
-  console.log(`| lesson | canvas | median frame (ms) | target ≤ ${FRAME_TARGET_MS} | CPU render (ms) | draw calls | triangles | JS gzip (KB) | target ≤ ${JS_TARGET_KB} |`);
-  console.log('|---|---|---|---|---|---|---|---|---|');
+  console.log(`| lesson | canvas | while | frames drawn | median frame (ms) | target ≤ ${FRAME_TARGET_MS} | CPU render (ms) | draw calls | triangles | JS gzip (KB) | target ≤ ${JS_TARGET_KB} |`);
+  console.log('|---|---|---|---|---|---|---|---|---|---|---|');
   for (const r of rows) {
     console.log(
-      `| ${r.slug} | ${r.size} | ${r.frameMs.toFixed(1)} | ${r.frameMs <= FRAME_TARGET_MS ? 'yes' : 'NO'} | ${r.renderMs.toFixed(2)} | ${r.calls} | ${r.triangles} | ${r.gzKB.toFixed(1)} (raw ${r.rawKB.toFixed(0)}) | ${r.gzKB <= JS_TARGET_KB ? 'yes' : 'NO'} |`,
+      `| ${r.slug} | ${r.size} | ${r.mode} | ${r.renders} of ${r.frames} | ${r.frameMs.toFixed(1)} | ${r.frameMs <= FRAME_TARGET_MS ? 'yes' : 'NO'} | ${r.renderMs.toFixed(2)} | ${r.calls} | ${r.triangles} | ${r.gzKB.toFixed(1)} (raw ${r.rawKB.toFixed(0)}) | ${r.gzKB <= JS_TARGET_KB ? 'yes' : 'NO'} |`,
     );
   }
 }
