@@ -70,7 +70,7 @@ export default defineLesson({
     query: {
       title: 'Branch and bound: a ray and a ring against the knot',
       description:
-        'The torus knot with a ray aimed at its centre and a small ring placed beside it. For the query traced, the boxes whose test passed (the query went inside) are drawn bright, the boxes tested and rejected are drawn faint, and the subtrees under them are never looked at. The ray’s first hit is marked. The readouts compare the box and triangle tests made with the tests brute force would make.',
+        'The torus knot with a ray aimed at its centre and a small ring placed beside it. For the query traced, the boxes the query entered are drawn bright, those tested and rejected (missed, or for the ray beyond the nearest hit already found) faint, and the subtrees under them are never looked at. The ray’s first hit is marked. The readouts compare the box and triangle tests made with the tests brute force would make.',
       controls: ['query', 'rayAz', 'rayEl', 'ringX', 'ringY'],
       scene: createQueryScene,
       readouts: (p) => {
@@ -97,7 +97,7 @@ export default defineLesson({
     refit: {
       title: 'Refit against rebuild on a curling finger',
       description:
-        'A finger of three parts, 3,072 triangles, curls and straightens again over time t. Left: the tree built once in the rest pose, its boxes refitted to the moving vertices. Right: a tree rebuilt from scratch for the pose at t. Both show their boxes at the chosen depth; optionally, one box per part of the finger, carried rigidly by that part’s bone, is drawn in green in both. The readouts give the measured time of a refit and of a rebuild, the sum of all box surface areas and the box tests that a fixed grid of 64 parallel rays makes in each tree.',
+        'A finger of three parts, 3,072 triangles, curls and straightens again over time t. First, the tree built once in the chosen pose (straight or curled), its boxes refitted to the moving vertices. Second, a tree rebuilt from scratch for the pose at t. Both show their boxes at the chosen depth; optionally, one box per part of the finger, carried rigidly by that part’s bone, is drawn in green in both. The readouts give the measured time of a refit and of a rebuild, the sum of all box surface areas and the box tests that a fixed grid of 64 parallel rays makes in each tree.',
       controls: ['t', 'restPose', 'depth', 'partBoxes'],
       clock: { param: 't', duration: 8 },
       scene: createRefitScene,

@@ -351,7 +351,7 @@ export interface RefitParams {
 export interface FingerState {
   /** The finger's vertices at t (both trees refer to this array). */
   posed: Float32Array;
-  /** Built once in the rest pose, then refitted to the pose at t. */
+  /** Built once in the chosen pose (straight or curled), then refitted to the pose at t. */
   refitted: BVH;
   /** Built from scratch at t. */
   rebuilt: Tree;
@@ -396,7 +396,7 @@ let fingerState: FingerState | null = null;
 let probeTrace: RaycastTrace | null = null;
 
 /**
- * The finger at time t with both trees: the one built in the rest pose and
+ * The finger at time t with both trees: the one built in the chosen pose and
  * refitted (its splits kept), and one rebuilt from scratch, with their times
  * and quality numbers. Computed once per parameter change; scene and
  * readouts share it.

@@ -69,7 +69,7 @@ export function createBuildScene(ctx: SceneContext<Params>): Scene<Params> {
         lines.end();
 
         const { labels } = kit;
-        const what = spheres ? 'spheres' : 'boxes';
+        const what = spheres ? (cut.count === 1 ? 'sphere' : 'spheres') : cut.count === 1 ? 'box' : 'boxes';
         const capped = drawn < cut.count ? ` (first ${count(drawn)} drawn)` : '';
         const leafNote = cut.leaves > 0 && d > 0 ? `; green: ${count(cut.leaves)} leaves above it` : '';
         labels.heading(view, `depth ${d}: ${count(cut.count)} ${what}${capped}`, `${p.depth > bvh.depth ? `the tree is only ${bvh.depth} deep` : `of a tree ${bvh.depth} deep`}${leafNote}`);
