@@ -1,0 +1,132 @@
+/**
+ * What is special about the motion-blur lesson: the wagon-wheel readouts
+ * follow the rule and the drawn frames, a link restores the same frame; the
+ * GPU strips change with N and the way times are drawn, and the error slopes
+ * are the measured ones; the shutter figure conserves energy, its complex
+ * profile moves with the keyboard, and the wrong estimator moves the centroid.
+ */
+import type { Page } from '@playwright/test';
+import { wagonWheelStep } from '../src/core/sampling';
+import { expect, frame, hashes, openLesson, params, reveal, test } from './helpers';
+
+const URL = 'lessons/motion-blur/';
+
+async function readout(page: Page, figure: string, label: string): Promise<string> {
+  const item = page.locator(`figure[data-figure="${figure}"] .readout`).filter({ has: page.locator('dt', { hasText: label }) });
+  await expect(item, `${figure}: readout "${label}"`).toHaveCount(1);
+  return (await item.locator('dd').textContent())?.trim() ?? '';
+}
+const num = (s: string) => Number.parseFloat(s.replace('−', '-'));
+
+async function set(page: Page, values: Record<string, unknown>): Promise<void> {
+  await page.evaluate((v) => {
+    for (const [k, x] of Object.entries(v)) window.__lesson!.setParam(k, x);
+  }, values);
+  await frame(page);
+}
+
+test.describe('lesson motion-blur', () => {
+  test('wagon wheel rule and frames, GPU strips and error slopes, energy, the complex profile by keyboard, estimators', async ({ page }) => {
+    test.setTimeout(test.info().timeout * 2);
+    await test.step('the wheel: the rule, the step measured between frames, and a link that restores the frame', async () => {
+      await openLesson(page, `${URL}?wheelTime=1.25`, { reveal: false });
+      await reveal(page, 'wheel');
+      expect(num(await readout(page, 'wheel', 'rule δ'))).toBeCloseTo(-0.05, 3);
+      expect(num(await readout(page, 'wheel', 'measured between frames'))).toBeCloseTo(-0.05, 3);
+      expect(await readout(page, 'wheel', 'the spokes look')).toBe('turning backwards');
+      expect(num(await readout(page, 'wheel', 'apparent speed'))).toBeCloseTo(-0.2, 3);
+      expect(await readout(page, 'wheel', 'exposure of a 180° shutter')).toBe('1/48 s');
+      for (const [turns, spokes, fps] of [[4, 6, 24], [1, 6, 24], [2.9, 8, 24], [7.3, 5, 30]]) {
+        await set(page, { turns, spokes, fps });
+        const rule = wagonWheelStep(spokes, turns, fps);
+        expect(num(await readout(page, 'wheel', 'rule δ')), `f = ${turns}`).toBeCloseTo(rule, 3);
+        expect(num(await readout(page, 'wheel', 'measured between frames')), `f = ${turns}`).toBeCloseTo(rule, 3);
+      }
+      await set(page, { turns: 4, spokes: 6, fps: 24 });
+      expect(await readout(page, 'wheel', 'the spokes look')).toBe('standing still');
+      // One whole turn per frame: even the coloured spoke is back in place, so frames 30 and 31 look alike.
+      await set(page, { turns: 12, fps: 12, wheelTime: 30 / 12 });
+      expect(await readout(page, 'wheel', 'the spokes look')).toBe('standing still');
+      const still = (await hashes(page, ['wheel'])).wheel;
+      await set(page, { wheelTime: 31 / 12 });
+      expect((await hashes(page, ['wheel'])).wheel, 'a whole turn per frame: the next frame looks the same').toBe(still);
+      await set(page, { turns: 11.8 });
+      const back = (await hashes(page, ['wheel'])).wheel;
+      expect(back).not.toBe(still);
+      await expect.poll(() => page.evaluate(() => location.search)).toContain('turns=11.8');
+      const search = await page.evaluate(() => location.search);
+      await openLesson(page, `${URL}${search}`, { reveal: false });
+      await reveal(page, 'wheel');
+      expect((await hashes(page, ['wheel'])).wheel, 'the link restores the frame').toBe(back);
+    });
+
+    await test.step('the GPU strips change with N and with the way times are drawn; the slopes are the measured ones', async () => {
+      await openLesson(page, URL, { reveal: false });
+      await reveal(page, 'sampling');
+      expect(num(await readout(page, 'sampling', 'slope, random'))).toBeCloseTo(-0.5, 1);
+      expect(num(await readout(page, 'sampling', 'slope, stratified'))).toBeLessThan(-1.1);
+      expect(num(await readout(page, 'sampling', 'slope, regular'))).toBeCloseTo(-1.98, 1);
+      expect(num(await readout(page, 'sampling', 'error at N = 4 ÷ error at N = 16'))).toBeCloseTo(2, 0);
+      const seen = new Set<string>();
+      for (const samples of ['1', '4', '16', '64']) {
+        await set(page, { samples });
+        seen.add((await hashes(page, ['sampling'])).sampling);
+      }
+      expect(seen.size, 'each N draws its own strips').toBe(4);
+      const perPixel = (await hashes(page, ['sampling'])).sampling;
+      await set(page, { sharing: 'frame' });
+      expect((await hashes(page, ['sampling'])).sampling).not.toBe(perPixel);
+      await set(page, { pixel: 'point' });
+      expect(num(await readout(page, 'sampling', 'slope, stratified'))).toBeCloseTo(-1.04, 1);
+      // Nothing moves: every strategy is exact.
+      await set(page, { travel: 0 });
+      expect(await readout(page, 'sampling', 'slope, random')).toBe('exact (no error)');
+      const snap = await page.evaluate(() => window.__lesson!.snapshot(['sampling']).sampling);
+      expect(snap.nonBackground).toBeGreaterThan(0.02);
+    });
+
+    await test.step('energy: the row sums to the bar width at every speed; the complex profile moves by keyboard; the wrong estimator', async () => {
+      await openLesson(page, `${URL}?profile=linear-open&samples=16&travel=12`, { reveal: false });
+      await reveal(page, 'shutter');
+      for (const travel of [0, 6, 24]) {
+        await set(page, { travel });
+        expect(num(await readout(page, 'shutter', 'Σ exact'))).toBeCloseTo(4, 3);
+        expect(num(await readout(page, 'shutter', 'Σ estimate'))).toBeCloseTo(4, 3);
+      }
+      await set(page, { travel: 12 });
+      expect(num(await readout(page, 'shutter', 'centroid, exact'))).toBeCloseTo(14.007, 2);
+      expect(num(await readout(page, 'shutter', 'centroid, estimate'))).toBeCloseTo(14, 2);
+      await set(page, { weighting: 'uniform' });
+      expect(num(await readout(page, 'shutter', 'centroid, estimate'))).toBeCloseTo(13.909, 2);
+      await set(page, { weighting: 'both' });
+      expect(num(await readout(page, 'shutter', 'centroid, estimate'))).toBeCloseTo(14.962, 2);
+
+      await set(page, { profile: 'complex', weighting: 'importance' });
+      const before = (await params(page)).shape as number[][];
+      const pic = (await hashes(page, ['shutter'])).shutter;
+      const canvas = page.locator('figure[data-figure="shutter"] canvas').first();
+      await canvas.focus();
+      await page.keyboard.press('2');
+      await page.keyboard.press('ArrowUp');
+      await page.keyboard.press('ArrowRight');
+      await frame(page);
+      const after = (await params(page)).shape as number[][];
+      expect(after[1][1]).toBeCloseTo(before[1][1] + 0.05, 5);
+      expect(after[1][0]).toBeCloseTo(before[1][0] + 0.01, 5);
+      expect((await hashes(page, ['shutter'])).shutter).not.toBe(pic);
+      await expect.poll(() => page.evaluate(() => location.search)).toContain('shape=');
+    });
+
+    await test.step('the post-process loses energy the reference keeps, and equals it when nothing moves', async () => {
+      await set(page, { travel: 12 });
+      await reveal(page, 'post');
+      expect(num(await readout(page, 'post', 'Σ reference'))).toBeCloseTo(10, 3);
+      expect(await readout(page, 'post', 'energy kept by the post-process')).toBe('67.7 %');
+      const moving = (await hashes(page, ['post'])).post;
+      await set(page, { travel: 0 });
+      expect(await readout(page, 'post', 'energy kept by the post-process')).toBe('100.0 %');
+      expect(num(await readout(page, 'post', 'RMS error against the reference'))).toBe(0);
+      expect((await hashes(page, ['post'])).post).not.toBe(moving);
+    });
+  });
+});

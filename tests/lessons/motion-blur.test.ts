@@ -1,0 +1,281 @@
+/**
+ * The motion-blur lesson's model (the wheel measured between frames, the
+ * moving bar's coverage and exact exposure, the sample times of each pixel,
+ * the CPU accumulation the GPU pass is checked against, the error curves, the
+ * row under a shutter profile with the two estimators and the wrong mix),
+ * and every number and keyed answer of lesson.md recomputed.
+ */
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { exposureTime, shutterInterval, shutterSample, shutterWeight, wagonWheelApparentSpeed, wagonWheelStep } from '../../src/core/sampling';
+import { FC_PARAMS } from '../helpers/tolerance';
+import { expectWithin, lessonQuestions } from '../helpers/lesson-md';
+import {
+  accumulateBar,
+  barCoverage,
+  barExposure,
+  errorCurves,
+  exactRow,
+  fillSampleTimes,
+  IMAGE_H,
+  measuredSpokeStep,
+  POST_W,
+  postProcess,
+  postReference,
+  profileOf,
+  rmsAgainstRow,
+  ROW_W,
+  rowCentroid,
+  rowEstimate,
+  rowExact,
+  rowPeak,
+  rowSum,
+  STRIP_H,
+  STRIP_W,
+  STRIPS,
+  wheelAngle,
+} from '../../lessons/motion-blur/model';
+
+const { md, numeric, keyed } = lessonQuestions('motion-blur');
+const DEFAULT_SHAPE = [
+  [0, 0.2],
+  [0.45, 0.5],
+  [0.85, 1.6],
+  [1, 1.6],
+];
+
+describe('the wagon wheel', () => {
+  it('the step measured between two drawn frames is the rule, for any wheel', () => {
+    fc.assert(
+      fc.property(fc.integer({ min: 1, max: 12 }), fc.double({ min: 0, max: 12, noNaN: true }), fc.integer({ min: 6, max: 60 }), fc.integer({ min: 0, max: 500 }), (k, f, fps, n) => {
+        const m = measuredSpokeStep(k, wheelAngle(f, fps, n), wheelAngle(f, fps, n + 1));
+        const rule = wagonWheelStep(k, f, fps);
+        // The two agree up to the fold at ±½ (rounding may put one at −½ and the other just below ½).
+        const d = Math.abs(m - rule);
+        expect(Math.min(d, Math.abs(d - 1))).toBeLessThan(1e-6);
+      }),
+      FC_PARAMS,
+    );
+  });
+  it('the numbers of the prose: 6 spokes at 24 fps stand still at 4 turns/s and go back 0.2 turns/s at 3.8', () => {
+    expect(wagonWheelStep(6, 4, 24)).toBe(0);
+    expect(wagonWheelStep(6, 3.8, 24)).toBeCloseTo(-0.05, 12);
+    expect(wagonWheelApparentSpeed(6, 3.8, 24)).toBeCloseTo(-0.2, 12);
+    expect(wagonWheelStep(6, 1, 24)).toBeCloseTo(0.25, 12);
+    expect(1 / exposureTime(180, 24)).toBeCloseTo(48, 9);
+    expect(md).toContain('$\\delta = -0.05$');
+  });
+  it('Q: 8 spokes at 2.9 turns/s, 24 fps', () => {
+    expectWithin(wagonWheelApparentSpeed(8, 2.9, 24), numeric('A wheel with 8 identical spokes'));
+  });
+  it('Q: the lag of a shutter that opens at the frame time', () => {
+    const out = [0, 0];
+    shutterInterval(out, 0, exposureTime(180, 24), 'start');
+    expectWithin(240 * 0.5 * (out[0] + out[1]), numeric('An object moves at 240 pixels a second'));
+    shutterInterval(out, 0, exposureTime(180, 24), 'centred');
+    expect(0.5 * (out[0] + out[1])).toBeCloseTo(0, 12);
+  });
+});
+
+describe('the moving bar', () => {
+  it('its exact exposure is the limit of many samples, box and point pixels', () => {
+    for (const pixel of ['box', 'point'] as const)
+      for (const travel of [0, 3.5, 12, -7]) {
+        for (let x = 0; x < 30; x++) {
+          let s = 0;
+          const n = 20000;
+          for (let k = 0; k < n; k++) s += barCoverage(x, 6, 6, travel, (k + 0.5) / n, pixel);
+          expect(Math.abs(s / n - barExposure(x, 6, 6, travel, pixel))).toBeLessThan(2e-4);
+        }
+      }
+  });
+  it('energy: summed over the pixels the exposure is the bar width at every speed', () => {
+    fc.assert(
+      fc.property(fc.double({ min: 0, max: 30, noNaN: true }), (travel) => {
+        let s = 0;
+        for (let x = -2; x < 60; x++) s += barExposure(x, 6, 6, travel, 'box');
+        expect(s).toBeCloseTo(6, 9);
+      }),
+      FC_PARAMS,
+    );
+  });
+  it('Q: the brightest pixel of a bar 5 px wide moving 20 px', () => {
+    let peak = 0;
+    let sum = 0;
+    for (let x = 0; x < 40; x++) {
+      const e = barExposure(x, 3, 5, 20, 'box');
+      peak = Math.max(peak, e);
+      sum += e;
+    }
+    expectWithin(peak, numeric('A bar 5 pixels wide'));
+    expect(sum).toBeCloseTo(5, 12);
+  });
+});
+
+describe('sample times and the CPU accumulation', () => {
+  const n = 16;
+  const times = new Float32Array(n * STRIP_W * IMAGE_H);
+  it('per pixel: stratified times have one in each stratum; regular ones are the midpoints; pixels differ', () => {
+    fillSampleTimes(times, n, STRIPS, STRIP_H, 'pixel', 3, STRIP_W, IMAGE_H);
+    const at = (k: number, x: number, y: number) => times[(k * IMAGE_H + y) * STRIP_W + x];
+    for (let x = 0; x < STRIP_W; x++)
+      for (let k = 0; k < n; k++) {
+        expect(at(k, x, 2)).toBeCloseTo((k + 0.5) / n, 6);
+        expect(Math.floor(at(k, x, STRIP_H + 3) * n)).toBe(k);
+      }
+    expect(at(0, 0, 2 * STRIP_H)).not.toBe(at(0, 1, 2 * STRIP_H));
+    expect(at(0, 0, STRIP_H)).not.toBe(at(0, 0, STRIP_H + 1));
+  });
+  it('per frame: every pixel of a strip has the same times', () => {
+    fillSampleTimes(times, n, STRIPS, STRIP_H, 'frame', 3, STRIP_W, IMAGE_H);
+    for (let s = 1; s < 3; s++)
+      for (let k = 0; k < n; k++) {
+        const v = times[(k * IMAGE_H + s * STRIP_H) * STRIP_W];
+        for (let y = s * STRIP_H; y < (s + 1) * STRIP_H; y++) for (let x = 0; x < STRIP_W; x++) expect(times[(k * IMAGE_H + y) * STRIP_W + x]).toBe(v);
+      }
+  });
+  it('the same seed gives the same times; bad input gets a clear error', () => {
+    const a = new Float32Array(times.length);
+    fillSampleTimes(a, n, STRIPS, STRIP_H, 'pixel', 9, STRIP_W, IMAGE_H);
+    fillSampleTimes(times, n, STRIPS, STRIP_H, 'pixel', 9, STRIP_W, IMAGE_H);
+    expect(Array.from(a)).toEqual(Array.from(times));
+    expect(() => fillSampleTimes(new Float32Array(10), n, STRIPS, STRIP_H, 'pixel', 9, STRIP_W, IMAGE_H)).toThrow(RangeError);
+    expect(() => fillSampleTimes(new Float32Array(65 * STRIP_W * IMAGE_H), 65, STRIPS, STRIP_H, 'pixel', 9, STRIP_W, IMAGE_H)).toThrow(RangeError);
+  });
+  it('accumulateBar is the mean coverage, and a still bar is exact', () => {
+    fillSampleTimes(times, n, STRIPS, STRIP_H, 'pixel', 5, STRIP_W, IMAGE_H);
+    const img = accumulateBar(new Float64Array(STRIP_W * IMAGE_H), times, n, STRIP_W, IMAGE_H, 0, 'box');
+    const exact = exactRow(new Float64Array(STRIP_W), STRIP_W, 0, 'box');
+    for (let s = 0; s < 3; s++) expect(rmsAgainstRow(img, exact, STRIP_W, s * STRIP_H, STRIP_H)).toBe(0);
+    const y = 11;
+    const x = 14;
+    accumulateBar(img, times, n, STRIP_W, IMAGE_H, 12, 'point');
+    let s = 0;
+    for (let k = 0; k < n; k++) s += barCoverage(x, 6, 6, 12, times[(k * IMAGE_H + y) * STRIP_W + x], 'point');
+    expect(img[y * STRIP_W + x]).toBeCloseTo(s / n, 12);
+  });
+});
+
+describe('error against samples (the numbers of the prose)', () => {
+  const box = errorCurves(12, 'box', 'pixel', 1);
+  const point = errorCurves(12, 'point', 'pixel', 1);
+  const slopes = (c: typeof box) => c.slopes.map((v) => Math.round(v * 100) / 100);
+  it('random falls as N^−½, stratified faster, regular fastest on the box pixel', () => {
+    expect(slopes(box)).toEqual([-1.98, -1.28, -0.5]);
+    expect(slopes(point)).toEqual([-1.09, -1.01, -0.5]);
+    expect(md).toContain('$-0.50$ for random samples, $-1.28$ for stratified and $-1.98$ for regular');
+    expect(md).toContain('slope $-1.01$');
+    expect(md).toContain('$-1.98$ on the smooth box-pixel ramp and $-1.09$');
+  });
+  it('shared times change the structure, not the size, of the error', () => {
+    const frame = errorCurves(12, 'box', 'frame', 1);
+    expect(frame.rms[0]).toEqual(box.rms[0]);
+    expect(frame.slopes[2]).toBeGreaterThan(-0.6);
+    expect(frame.slopes[2]).toBeLessThan(-0.4);
+  });
+  it('half floats would be too coarse: the smallest error at 64 samples is below 10⁻⁴, under 2⁻¹¹', () => {
+    expect(box.rms[0][6]).toBeLessThan(1e-4);
+    expect(2 ** -11).toBeGreaterThan(4 * 1e-4);
+  });
+  it('Q: from 0.08 at 16 samples to 0.02', () => {
+    expect(keyed('With random times drawn per pixel')).toEqual(['256']);
+    expect(16 * (0.08 / 0.02) ** 2).toBe(256);
+    const ratio = box.rms[2][2] / box.rms[2][4];
+    expect(ratio).toBeGreaterThan(1.8);
+    expect(ratio).toBeLessThan(2.2);
+  });
+});
+
+describe('shutter profiles and the row', () => {
+  it('every profile conserves energy, estimated or exact, at every speed', () => {
+    for (const name of ['box', 'linear-open', 'linear-close', 'linear-open-close', 'complex']) {
+      const prof = profileOf(name, DEFAULT_SHAPE);
+      const row = new Float64Array(ROW_W);
+      const times = new Float64Array(64);
+      for (const travel of [0, 5, 12, 32]) {
+        expect(rowSum(rowExact(row, prof, travel))).toBeCloseTo(4, 9);
+        for (const w of ['importance', 'uniform', 'both'] as const) {
+          expect(rowEstimate(row, times, 16, 'stratified', w, prof, travel, 2)).toBe(true);
+          expect(rowSum(row)).toBeCloseTo(4, 9);
+        }
+      }
+      const row0 = rowExact(row, prof, 0);
+      expect(rowPeak(row0)).toBe(1);
+    }
+  });
+  it('the two correct estimators agree; the mix counts the shutter twice (linear open: centroid 14.01, 14.00, 13.91, 14.96)', () => {
+    const prof = profileOf('linear-open', DEFAULT_SHAPE);
+    const row = new Float64Array(ROW_W);
+    const times = new Float64Array(64);
+    expect(rowCentroid(rowExact(row, prof, 12))).toBeCloseTo(14.007, 3);
+    const c = (w: 'importance' | 'uniform' | 'both', n: number) => (rowEstimate(row, times, n, 'stratified', w, prof, 12, 1), rowCentroid(row));
+    expect(c('importance', 16)).toBeCloseTo(14.0, 2);
+    expect(c('uniform', 16)).toBeCloseTo(13.909, 3);
+    expect(c('both', 16)).toBeCloseTo(14.962, 3);
+    expect(Math.abs(c('importance', 64) - 14.007)).toBeLessThan(0.03);
+    expect(Math.abs(c('uniform', 64) - 14.007)).toBeLessThan(0.05);
+    expect(Math.abs(c('both', 64) - 15)).toBeLessThan(0.05);
+    for (const s of ['14.01', '14.00 and 13.91', '14.96']) expect(md).toContain(s);
+  });
+  it('Q: density W and weights W under linear open: the mean time ¾', () => {
+    const n = 100000;
+    let sw = 0;
+    let su = 0;
+    for (let k = 0; k < n; k++) {
+      const u = shutterSample(1, 0, (k + 0.5) / n);
+      const w = shutterWeight(1, 0, u);
+      sw += w;
+      su += w * u;
+    }
+    expectWithin(su / sw, numeric('With the linear-open profile'));
+  });
+  it('a complex profile that never opens falls back to the box instead of throwing', () => {
+    const prof = profileOf('complex', [
+      [0, 0],
+      [1, 0],
+    ]);
+    expect(prof.weight(0.5)).toBe(1);
+  });
+  it('uniform times where the shutter is closed: a clear false, no NaN', () => {
+    const prof = profileOf('complex', [
+      [0.9, 0],
+      [0.95, 2],
+      [1, 0],
+    ]);
+    const row = new Float64Array(ROW_W);
+    expect(rowEstimate(row, new Float64Array(64), 1, 'regular', 'uniform', prof, 12, 1)).toBe(false);
+    expect(rowSum(row)).toBe(0);
+  });
+});
+
+describe('motion blur as a post-process', () => {
+  const ref = new Float64Array(POST_W);
+  const post = new Float64Array(POST_W);
+  const sharp = new Float64Array(POST_W);
+  const velocity = new Float64Array(POST_W);
+  it('still: the post-process is the reference', () => {
+    postReference(ref, 0);
+    postProcess(post, sharp, velocity, 0);
+    expect(Array.from(post)).toEqual(Array.from(ref));
+  });
+  it('the reference keeps its energy while the post-process loses it (67.7 % at 12 px)', () => {
+    for (const t of [0, 6, 12, 14]) expect(rowSum(postReference(ref, t))).toBeCloseTo(10, 9);
+    // Past 14 px the moving bar hides part of the static one during the exposure.
+    expect(rowSum(postReference(ref, 18))).toBeLessThan(10);
+    postProcess(post, sharp, velocity, 12);
+    const kept = (100 * rowSum(post)) / rowSum(postReference(ref, 12));
+    expect(kept.toFixed(1)).toBe('67.7');
+    expect(md).toContain('67.7 %');
+  });
+  it('the streak stays inside the silhouette; the static bar stays sharp when the reference streak crosses it', () => {
+    postProcess(post, sharp, velocity, 12);
+    postReference(ref, 12);
+    // Pixel 8: inside the reference streak, outside the bar at mid-exposure (pixels 12 to 17).
+    expect(ref[8]).toBeGreaterThan(0.2);
+    expect(post[8]).toBe(0);
+    postProcess(post, sharp, velocity, 24);
+    postReference(ref, 24);
+    expect(ref[27]).toBeGreaterThan(0.55);
+    expect(post[27]).toBe(0.5);
+  });
+});
