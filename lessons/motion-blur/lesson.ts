@@ -155,7 +155,7 @@ export default defineLesson({
     wheel: {
       title: 'The wagon wheel: a spoked wheel filmed at a frame rate',
       description:
-        'A wheel with identical spokes, one of them coloured, turns at the speed set and is shown only at the frame times n/F. Depending on the speed, the spokes seem to stand still, creep forwards or turn backwards, while the coloured spoke shows the true turning. Small dots mark where the coloured spoke was in the four frames before. The readouts give the apparent step per frame predicted by the rule and the one measured between two drawn frames.',
+        'A wheel with identical spokes, one of them coloured, turns at the speed set and is shown only at the frame times n/F. Depending on the speed, the spokes seem to stand still, creep forwards or turn backwards, while the coloured spoke shows the true turning (below half a turn per frame; above that it aliases too). Small dots mark where the coloured spoke was in the four frames before. The readouts give the apparent step per frame predicted by the rule and the one measured between two drawn frames.',
       controls: ['wheelTime', 'turns', 'spokes', 'fps'],
       scene: createWheelScene,
       clock: { param: 'wheelTime', duration: 4 },
@@ -260,7 +260,7 @@ export default defineLesson({
     post: {
       title: 'Motion blur as a post-process, against the accumulated reference',
       description:
-        'One row of pixels: a bright bar moving to the right in front of a static bar of half brightness. A line shows the exact exposure, which accumulating many instants of the shutter converges to: a long dim streak, which also passes over the static bar. Columns show the post-process: one sharp frame at mid-exposure, each pixel averaged along its own velocity from the velocity buffer shown below. The blur stays inside the bar as it is at mid-exposure, so the streak is too short and energy is lost, and the static bar stays sharp where the streak should pass over it. Readouts give the energy of both and the error.',
+        'One row of pixels: a bright bar moving to the right in front of a static bar of half brightness. A line shows the exact exposure, which accumulating many instants of the shutter converges to: a long dim streak, which, past 14 pixels of travel, also passes over the static bar. Columns show the post-process: one sharp frame at mid-exposure, each pixel averaged along its own velocity from the velocity buffer shown below. The blur stays inside the bar as it is at mid-exposure, so the streak is too short and energy is lost, and the static bar stays sharp where the streak should pass over it. Readouts give the energy of both and the error.',
       controls: ['travel'],
       scene: createPostScene,
       readouts: (p) => {

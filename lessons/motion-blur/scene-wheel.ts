@@ -60,7 +60,7 @@ export function createWheelScene(ctx: SceneContext<P>) {
           trail.place(j - 1, 1.1 * Math.cos(phi), 1.1 * Math.sin(phi), upp, undefined, 6 - j);
         }
         trail.count = n >= 4 ? 4 : n;
-        labels.heading(view, `frame ${n}`, `t = ${n}/${p.fps} s; coloured spoke: the true turning`);
+        labels.heading(view, `frame ${n}`, `t = ${n}/${p.fps} s; coloured spoke: the true turning below ½ turn a frame`);
       },
     };
   });

@@ -563,8 +563,8 @@ export type ShutterAlignment = 'centred' | 'start';
 /**
  * The open-shutter interval [t₁, t₂] of the frame at time t: centred on t, or
  * starting at t. A shutter that starts at the frame time shows the object
- * where it was half an exposure earlier on average (an apparent lag of
- * exposure/2); a centred one has none.
+ * on average where it is half an exposure later (its mean time is
+ * t + exposure/2: an offset of half an exposure); a centred one has none.
  * @param out receives [t₁, t₂]
  * @param exposure seconds, ≥ 0
  * @throws RangeError for a negative or non-finite exposure or time
