@@ -1,0 +1,107 @@
+/**
+ * What is special about the TAA lesson: the ghost trail under no rejection
+ * and its removal by a check (the rejection count and the pixels), pixels
+ * entering the frame under a pan with no history (a count that follows from
+ * the speed), the inspector agreeing with src/core's inspectPixel on the
+ * same replay, picking a pixel with a click, and a URL restoring the state.
+ */
+import type { Page } from '@playwright/test';
+import { inspect, type ResolveParams } from '../lessons/taa/model';
+import { expect, frame, hashes, openLesson, params, reveal, test } from './helpers';
+
+const URL = 'lessons/taa/';
+
+async function readout(page: Page, figure: string, label: string): Promise<string> {
+  const item = page.locator(`figure[data-figure="${figure}"] .readout`).filter({ has: page.locator('dt', { hasText: label }) });
+  await expect(item, `${figure}: readout "${label}"`).toHaveCount(1);
+  return (await item.locator('dd').textContent())?.trim() ?? '';
+}
+
+async function set(page: Page, values: Record<string, unknown>): Promise<void> {
+  await page.evaluate((v) => {
+    for (const [k, x] of Object.entries(v)) window.__lesson!.setParam(k, x);
+  }, values);
+  await frame(page);
+}
+
+const num = (s: string) => Number.parseFloat(s.replace('−', '-'));
+
+test.describe('lesson taa', () => {
+  test('ghosting and its rejection, pixels entering the frame, the inspector against the core, a click and a link', async ({ page }) => {
+    await test.step('no rejection keeps every history; a clip moves some and redraws the picture', async () => {
+      await openLesson(page, `${URL}?mode=none&t=2.5&motion=object&speed=2`, { reveal: false });
+      expect(await readout(page, 'resolve', 'pixels whose history was moved')).toBe('0');
+      expect(await readout(page, 'resolve', 'frame n')).toBe('75 (replayed from 44)');
+      expect(num(await readout(page, 'resolve', 'effective frames'))).toBeCloseTo(19, 5);
+      const ghost = (await hashes(page, ['resolve'])).resolve;
+      await set(page, { mode: 'ycocg-clip' });
+      expect(Number(await readout(page, 'resolve', 'pixels whose history was moved'))).toBeGreaterThan(100);
+      expect((await hashes(page, ['resolve'])).resolve).not.toBe(ghost);
+    });
+
+    await test.step('a pan of 2 px per frame: the two right-hand columns have no history (2 × 64 pixels)', async () => {
+      await set(page, { motion: 'pan', speed: 2 });
+      expect(await readout(page, 'resolve', 'pixels without history')).toBe('128');
+      await set(page, { speed: 3 });
+      expect(await readout(page, 'resolve', 'pixels without history')).toBe('192');
+    });
+
+    await test.step('the inspector on a pixel the disc uncovered this frame agrees with inspectPixel on the same replay', async () => {
+      const base: ResolveParams = { motion: 'object', speed: 2, jitter: true, mode: 'none', alpha: 0.1, t: 2.5 };
+      await set(page, { ...base, px: 15, py: 36 });
+      const f = (a: ArrayLike<number>) => [a[0], a[1], a[2]].map((v) => v.toFixed(3).replace('-', '−')).join(', ');
+      for (const mode of ['none', 'ycocg-clip'] as const) {
+        await set(page, { mode });
+        const d = inspect({ ...base, mode }, 15, 36);
+        expect(await readout(page, 'inspector', 'reprojected history RGB')).toBe(f(d.reprojected));
+        expect(await readout(page, 'inspector', 'resolved RGB')).toBe(f(d.resolved));
+        // Uncovered by the disc this frame: no rejection keeps the disc's history, the clip moves it.
+        expect(d.rejected).toBe(mode !== 'none');
+        expect(await readout(page, 'inspector', 'verdict')).toBe(d.rejected ? 'moved into the box' : 'kept');
+      }
+      // The GPU picture (half-float history) shows the CPU's resolved colour at that pixel's centre.
+      await reveal(page, 'inspector');
+      await frame(page);
+      const shown = await page.evaluate(({ x, y, w, h }) => {
+        const c = document.querySelector('figure[data-figure="inspector"] canvas') as HTMLCanvasElement;
+        const r = c.getBoundingClientRect();
+        const s = Math.min(r.width / w, r.height / h);
+        const cx = (r.width - s * w) / 2 + (x + 0.5) * s;
+        const cy = (r.height - s * h) / 2 + (y + 0.5) * s;
+        const pr = c.width / r.width;
+        return Array.from(c.getContext('2d')!.getImageData(Math.floor(cx * pr), Math.floor(cy * pr), 1, 1).data);
+      }, { x: 15, y: 36, w: 96, h: 64 });
+      const clip = inspect({ ...base, mode: 'ycocg-clip' }, 15, 36);
+      for (let k = 0; k < 3; k++) expect(Math.abs(shown[k] / 255 - clip.resolved[k]), `channel ${k}: GPU ${shown[k]} / 255, CPU ${clip.resolved[k]}`).toBeLessThan(4 / 255);
+      // And it is not the ghost that no rejection shows there (the pixel read is the right one).
+      const ghost = inspect(base, 15, 36);
+      expect(Math.max(...[0, 1, 2].map((k) => Math.abs(shown[k] / 255 - ghost.resolved[k])))).toBeGreaterThan(0.1);
+      // The ghost: under no rejection the history is still far from the wall's colour in green.
+      const none = inspect(base, 15, 36);
+      expect(none.current[1] - none.reprojected[1]).toBeGreaterThan(0.2);
+    });
+
+    await test.step('a click on the picture picks the pixel under it', async () => {
+      const canvas = page.locator('figure[data-figure="inspector"] canvas');
+      await reveal(page, 'inspector');
+      await canvas.scrollIntoViewIfNeeded();
+      const box = (await canvas.boundingBox())!;
+      await canvas.click({ position: { x: box.width / 2, y: box.height / 2 } });
+      await frame(page);
+      const p = await params(page);
+      expect(Math.abs((p.px as number) - 48)).toBeLessThanOrEqual(1);
+      expect(Math.abs((p.py as number) - 32)).toBeLessThanOrEqual(1);
+    });
+
+    await test.step('a link restores the state, readouts and pixels', async () => {
+      await set(page, { mode: 'variance-clip', t: 3, px: 20, py: 30, view: 'mask' });
+      const search = await page.evaluate(() => location.search);
+      const before = await hashes(page, ['resolve']);
+      const text = await readout(page, 'inspector', 'resolved RGB');
+      await openLesson(page, `${URL}${search}`, { reveal: false });
+      expect(await readout(page, 'resolve', 'frame n')).toBe('90 (replayed from 59)');
+      expect(await readout(page, 'inspector', 'resolved RGB')).toBe(text);
+      expect((await hashes(page, ['resolve'])).resolve).toBe(before.resolve);
+    });
+  });
+});

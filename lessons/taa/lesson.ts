@@ -1,0 +1,176 @@
+/**
+ * Temporal anti-aliasing: the schema and the wiring of the figures. The math
+ * is in src/core/taa.ts (resolve, inspectPixel, psnr, effectiveFrames,
+ * historyDecay) and src/core/sampling.ts (Halton); the small world and the
+ * replay in model.ts; the GPU resolve in src/render/gpu/resolve.frag.glsl.
+ */
+import { resolve } from '../../src/core/taa';
+import { css, palette } from '../../src/render/theme';
+import { formatNumber } from '../../src/ui/format';
+import { defineLesson, type PlotDef } from '../../src/ui/lesson';
+import { simTimeParam } from '../../src/ui/param-builders';
+import type { ParamValues } from '../../src/ui/params';
+import {
+  DURATION,
+  effectiveFrames,
+  frameAt,
+  H,
+  historyDecay,
+  inspect,
+  jitterAt,
+  MODE_OPTIONS,
+  MOTION_OPTIONS,
+  qualityAt,
+  REPLAY,
+  runReplay,
+  startWeight,
+  W,
+  type ResolveParams,
+} from './model';
+import { createResolveScene } from './scene-resolve';
+
+// Velocity second: the generic suite's first alternative must differ from the resolved frame in every state.
+const VIEW_OPTIONS = {
+  resolved: 'Resolved frame',
+  velocity: 'Velocity buffer',
+  mask: 'Rejection mask',
+  history: 'Reprojected history',
+  current: 'Current frame',
+} as const;
+
+const params = {
+  t: simTimeParam('Time t', DURATION, 2.5),
+  mode: { type: 'select', label: 'History check', options: MODE_OPTIONS, default: 'ycocg-clip' },
+  alpha: { type: 'range', label: 'Weight α of the current frame', min: 0.02, max: 1, step: 0.01, default: 0.1 },
+  motion: { type: 'select', label: 'Motion', options: MOTION_OPTIONS, default: 'object' },
+  speed: { type: 'range', label: 'Speed', min: 0, max: 4, step: 0.25, default: 2, unit: ' px/frame' },
+  jitter: { type: 'checkbox', label: 'Jitter the samples (Halton 2, 3; 8 positions)', default: true },
+  view: { type: 'select', label: 'Show', options: VIEW_OPTIONS, default: 'resolved' },
+  px: { type: 'range', label: 'Inspected pixel x', min: 0, max: W - 1, step: 1, default: 15 },
+  py: { type: 'range', label: 'Inspected pixel y', min: 0, max: H - 1, step: 1, default: 36 },
+} as const;
+
+export type Params = ParamValues<typeof params>;
+
+/** The schema keeps select values to their options, so these casts only narrow the type. */
+export function world(p: Readonly<Params>): ResolveParams {
+  return p as unknown as ResolveParams;
+}
+
+const f3 = (v: number) => formatNumber(v, 3);
+const triple = (a: ArrayLike<number>) => `${f3(a[0])}, ${f3(a[1])}, ${f3(a[2])}`;
+const jit = new Float64Array(2);
+
+const CUT_FRAMES = 60;
+// A 1 × 1 cut run through the core resolve: history 1 (stale), every new frame 0, no rejection.
+const cutCurrent = new Float64Array(4);
+const cutVelocity = new Float64Array(2);
+const cutA = new Float64Array(4);
+const cutB = new Float64Array(4);
+function measuredCut(alpha: number): Float64Array {
+  const out = new Float64Array(CUT_FRAMES + 1);
+  let h = cutA;
+  let o = cutB;
+  h.fill(1);
+  out[0] = 1;
+  for (let n = 1; n <= CUT_FRAMES; n++) {
+    resolve(o, cutCurrent, h, cutVelocity, 1, 1, alpha, 'none');
+    out[n] = o[0];
+    const t = h;
+    h = o;
+    o = t;
+  }
+  return out;
+}
+const cutAxis = Float64Array.from({ length: CUT_FRAMES + 1 }, (_, i) => i);
+const decayPlot: PlotDef<Params> = {
+  id: 'decay',
+  title: 'Stale history left after a cut (1 − α)ⁿ',
+  x: { label: 'frames after the cut' },
+  y: { label: 'weight of the old history' },
+  series: [
+    { label: 'α as set', color: css(palette.blue) },
+    { label: 'α = 0.04', color: css(palette.vermillion), dash: true },
+    { label: 'measured: core resolve, α as set', color: css(palette.green), dash: true },
+  ],
+  data: (p) => ({ x: cutAxis, y: [cutAxis.map((n) => historyDecay(p.alpha, n)), cutAxis.map((n) => historyDecay(0.04, n)), measuredCut(p.alpha)] }),
+  summary: (p) => {
+    const half = Math.log(0.5) / Math.log(1 - p.alpha);
+    return `With α = ${formatNumber(p.alpha, 2)} the old history weighs (1 − α)ⁿ: half after ${Number.isFinite(half) ? formatNumber(half, 1) : '0'} frames, ${formatNumber(historyDecay(p.alpha, 10), 3)} after 10.`;
+  },
+};
+
+export default defineLesson({
+  id: 'taa',
+  params,
+  figures: {
+    resolve: {
+      title: 'Temporal anti-aliasing of a small moving scene',
+      description:
+        'A 96 by 64 pixel scene, magnified with each pixel a square: a striped wall with a green block and an orange disc. Each frame takes one sample per pixel at a jittered position; the resolve blends it with the history reprojected along the velocity buffer, after checking the history against the 3 by 3 neighbourhood of the current frame. Under no rejection the disc leaves a trail; a clamp or clip removes it. Other views show the current frame, the reprojected history, the velocity buffer and where the history was rejected.',
+      controls: ['t', 'mode', 'alpha', 'motion', 'speed', 'jitter', 'view'],
+      clock: { param: 't', duration: DURATION },
+      stage: { antialias: false },
+      scene: createResolveScene,
+      plots: [decayPlot],
+      readouts: (p) => {
+        const r = runReplay(world(p));
+        let moved = 0;
+        let fresh = 0;
+        for (const m of r.mask) {
+          if (m === 1) moved++;
+          else if (m === 2) fresh++;
+        }
+        jitterAt(jit, world(p), r.last);
+        return [
+          { label: 'frame n', value: `${r.last} (replayed from ${r.first})` },
+          { label: 'jitter of this frame', value: `${formatNumber(jit[0], 3)}, ${formatNumber(jit[1], 3)} px` },
+          { label: 'effective frames (2 − α)/α', value: formatNumber(effectiveFrames(p.alpha), 1) },
+          { label: 'weight left on the replay’s first frame', value: formatNumber(startWeight(p.alpha, r.last - r.first + 1), 4) },
+          { label: 'pixels whose history was moved', value: `${moved}` },
+          { label: 'pixels without history', value: `${fresh}` },
+        ];
+      },
+    },
+    inspector: {
+      title: 'One pixel of the resolve, step by step',
+      description:
+        'The same picture with one pixel outlined in dark ink and its 3 by 3 neighbourhood in yellow. The readouts give, for that pixel at the current frame, its colour, velocity and previous position, the history fetched there, the box of the neighbourhood in the mode’s colour space, the history before and after the check, and the resolved colour.',
+      controls: ['px', 'py'],
+      stage: { antialias: false },
+      scene: createResolveScene,
+      readouts: (p) => {
+        const d = inspect(world(p), p.px, p.py);
+        const space = d.space === 'rgb' ? 'RGB' : 'YCoCg';
+        return [
+          { label: 'current RGB', value: triple(d.current) },
+          { label: 'velocity (px)', value: `${formatNumber(d.velocity[0], 2)}, ${formatNumber(d.velocity[1], 2)}` },
+          { label: 'previous position', value: d.inside ? `${formatNumber(d.previous[0], 2)}, ${formatNumber(d.previous[1], 2)}` : 'off the frame: no history' },
+          { label: 'reprojected history RGB', value: d.inside ? triple(d.reprojected) : '—' },
+          { label: `box in ${space}`, value: `[${triple(d.lo)}] … [${triple(d.hi)}]` },
+          { label: `history in ${space}`, value: d.inside ? `${triple(d.before)} → ${triple(d.after)}` : '—' },
+          { label: 'verdict on the history', value: !d.inside ? 'none (current taken)' : d.rejected ? 'moved into the box' : 'kept', emphasis: d.rejected },
+          { label: 'resolved RGB', value: triple(d.resolved) },
+        ];
+      },
+    },
+    quality: {
+      title: 'Quality against a 64-sample reference',
+      description:
+        'The reference: the same frame made from 64 jittered samples per pixel, against which the readouts measure the peak signal-to-noise ratio of the resolved frame and of the raw one-sample frame, for the mode, motion, weight and time set in the first figure.',
+      controls: [],
+      stage: { antialias: false },
+      scene: (ctx) => createResolveScene(ctx, 'reference'),
+      readouts: (p) => {
+        const q = qualityAt(world(p));
+        return [
+          { label: 'PSNR, resolved vs reference', value: `${formatNumber(q.resolved, 2)} dB` },
+          { label: 'PSNR, one jittered sample vs reference', value: `${formatNumber(q.raw, 2)} dB` },
+          { label: 'gain from the history', value: `${formatNumber(q.resolved - q.raw, 2)} dB`, emphasis: q.resolved < q.raw },
+        ];
+      },
+    },
+  },
+});
+
+export { REPLAY, frameAt };

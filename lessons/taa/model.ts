@@ -1,0 +1,270 @@
+/**
+ * The TAA lesson's little world, on the CPU: a 96 × 64 frame of a striped
+ * wall with a green block (both move when the camera pans) and an orange
+ * disc (it swings left and right when the object moves), each pixel point-
+ * sampled once at its centre plus the frame's Halton (2, 3) jitter, with the
+ * velocity buffer taken at the unjittered centre. The resolve replays a
+ * bounded run of frames ending at the frame of time t, so every picture is a
+ * function of the parameters and t (see docs/architecture.md, "Figures whose
+ * state evolves in time"); the GPU figure replays the same frames.
+ */
+import { halton } from '../../src/core/sampling';
+import { stepsAt } from '../../src/core/simulation';
+import { createTaaPixel, effectiveFrames, historyDecay, inspectPixel, psnr, reproject, resolve, type TaaMode, type TaaPixel } from '../../src/core/taa';
+import { palette } from '../../src/render/theme';
+
+export const W = 96;
+export const H = 64;
+export const FPS = 30;
+/** Frames replayed to make one picture: the one at t and the 31 before it. */
+export const REPLAY = 32;
+/** Halton positions before the jitter repeats. */
+export const JITTER_POSITIONS = 8;
+export const DURATION = 8;
+/** The disc: radius, swing amplitude (px), height of its centre. */
+export const DISC_R = 9;
+export const SWING = 28;
+export const DISC_Y = 36;
+
+export type Motion = 'static' | 'pan' | 'object';
+export const MOTION_OPTIONS: Record<Motion, string> = { object: 'Disc swings', pan: 'Camera pans right', static: 'Nothing moves' };
+export const MODE_OPTIONS: Record<TaaMode, string> = {
+  none: 'No rejection',
+  'rgb-clamp': 'RGB min/max clamp',
+  'ycocg-clamp': 'YCoCg clamp',
+  'ycocg-clip': 'YCoCg clip',
+  'variance-clip': 'Variance clip (γ = 1)',
+};
+
+export interface WorldParams {
+  motion: Motion;
+  /** Pixels per frame: the pan speed, or the disc's top speed. */
+  speed: number;
+  jitter: boolean;
+}
+
+export interface ResolveParams extends WorldParams {
+  mode: TaaMode;
+  alpha: number;
+  t: number;
+}
+
+/** Scene colours as RGB in [0, 1] (display values) from the theme. */
+function rgb(hex: number): [number, number, number] {
+  return [((hex >> 16) & 255) / 255, ((hex >> 8) & 255) / 255, (hex & 255) / 255];
+}
+export const COLOURS = {
+  wall: rgb(palette.background),
+  stripe: rgb(palette.blue),
+  block: rgb(palette.green),
+  disc: rgb(palette.vermillion),
+};
+
+/** The frame number of time t (seconds), clamped to the clip. */
+export function frameAt(t: number): number {
+  return Math.min(stepsAt(Math.max(0, t), 1 / FPS), DURATION * FPS);
+}
+
+/** How far the camera has moved right by frame n (px). */
+export function panAt(p: WorldParams, n: number): number {
+  return p.motion === 'pan' ? p.speed * n : 0;
+}
+
+/** The disc centre's x on screen at frame n: a swing whose top speed is p.speed px per frame. */
+export function discXAt(p: WorldParams, n: number): number {
+  const base = W / 2 - panAt(p, n);
+  return p.motion === 'object' ? base + SWING * Math.sin((p.speed * n) / SWING) : base;
+}
+
+/** Colour of the world seen at screen point (sx, sy) of frame n (y down). */
+function colourAt(out: Float32Array, k: number, p: WorldParams, n: number, sx: number, sy: number, dx: number): void {
+  let c = COLOURS.wall;
+  const dxd = sx - dx;
+  const dyd = sy - DISC_Y;
+  if (dxd * dxd + dyd * dyd < DISC_R * DISC_R) c = COLOURS.disc;
+  else {
+    const X = sx + panAt(p, n);
+    const bx = X - 120 * Math.floor(X / 120);
+    if (bx >= 14 && bx < 30 && sy >= 8 && sy < 24) c = COLOURS.block;
+    else {
+      // Thin slanted stripes, narrower than two pixels: they shimmer when point-sampled.
+      const s = X + 0.45 * sy;
+      if (s - 7 * Math.floor(s / 7) < 1.3) c = COLOURS.stripe;
+    }
+  }
+  out[k] = c[0];
+  out[k + 1] = c[1];
+  out[k + 2] = c[2];
+  out[k + 3] = 1;
+}
+
+const jit = new Float64Array(2);
+
+/** The jitter of frame n in pixels, each in (−½, ½): Halton (2, 3) point n mod 8 + 1, minus ½ (zero without jitter). */
+export function jitterAt(out: Float64Array, p: WorldParams, n: number): Float64Array {
+  if (!p.jitter) {
+    out[0] = out[1] = 0;
+    return out;
+  }
+  halton(out, (n % JITTER_POSITIONS) + 1);
+  out[0] -= 0.5;
+  out[1] -= 0.5;
+  return out;
+}
+
+/**
+ * Frame n: `current` (RGBA, row 0 at the top) sampled at the jittered pixel
+ * centres, or the mean of `samples` jittered positions (a reference), and
+ * `velocity` (current − previous screen position, px) at the unjittered centres.
+ */
+export function renderFrame(current: Float32Array, velocity: Float32Array | null, p: WorldParams, n: number, samples = 1): void {
+  const dx = discXAt(p, n);
+  const discV = dx - discXAt(p, n - 1);
+  const wallV = -(panAt(p, n) - panAt(p, n - 1));
+  if (samples === 1) {
+    jitterAt(jit, p, n);
+    for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) colourAt(current, 4 * (y * W + x), p, n, x + 0.5 + jit[0], y + 0.5 + jit[1], dx);
+  } else {
+    const acc = refScratch;
+    current.fill(0);
+    for (let s = 1; s <= samples; s++) {
+      halton(jit, s);
+      for (let y = 0; y < H; y++) {
+        for (let x = 0; x < W; x++) {
+          const k = 4 * (y * W + x);
+          colourAt(acc, 0, p, n, x + jit[0], y + jit[1], dx);
+          for (let c = 0; c < 4; c++) current[k + c] += acc[c] / samples;
+        }
+      }
+    }
+  }
+  if (!velocity) return;
+  for (let y = 0; y < H; y++) {
+    for (let x = 0; x < W; x++) {
+      const ex = x + 0.5 - dx;
+      const ey = y + 0.5 - DISC_Y;
+      const v = 2 * (y * W + x);
+      velocity[v] = ex * ex + ey * ey < DISC_R * DISC_R ? discV : wallV;
+      velocity[v + 1] = 0;
+    }
+  }
+}
+const refScratch = new Float32Array(4);
+
+/** The replayed frames (preallocated once) and what the resolve made of them. */
+export interface Replay {
+  key: string;
+  /** First and last frame numbers of the run. */
+  first: number;
+  last: number;
+  currents: Float32Array[];
+  velocities: Float32Array[];
+  /** The history before the last frame (after last − 1; the first frame itself when first = last). */
+  previous: Float64Array;
+  /** The last frame resolved. */
+  resolved: Float64Array;
+  /** Last frame: 0 history kept, 1 moved by the mode, 2 no history. */
+  mask: Uint8Array;
+}
+
+const replay: Replay = {
+  key: '',
+  first: 0,
+  last: 0,
+  currents: Array.from({ length: REPLAY }, () => new Float32Array(4 * W * H)),
+  velocities: Array.from({ length: REPLAY }, () => new Float32Array(2 * W * H)),
+  previous: new Float64Array(4 * W * H),
+  resolved: new Float64Array(4 * W * H),
+  mask: new Uint8Array(W * H),
+};
+const other = new Float64Array(4 * W * H);
+
+/** The first frame of the replay that ends at frame n. */
+export function replayStart(n: number): number {
+  return Math.max(0, n - (REPLAY - 1));
+}
+
+/**
+ * Renders and resolves frames replayStart(n) … n on the CPU (core resolve).
+ * The first frame of the run has no history and is taken whole. The result
+ * is shared and reused while the parameters stay the same.
+ */
+export function runReplay(p: ResolveParams): Replay {
+  const n = frameAt(p.t);
+  const key = `${p.motion}|${p.speed}|${p.jitter}|${p.mode}|${p.alpha}|${n}`;
+  if (replay.key === key) return replay;
+  const first = replayStart(n);
+  replay.first = first;
+  replay.last = n;
+  for (let k = first; k <= n; k++) renderFrame(replay.currents[k - first], replay.velocities[k - first], p, k);
+  let hist: Float64Array = replay.previous;
+  let out: Float64Array = other;
+  hist.set(replay.currents[0]);
+  replay.mask.fill(2);
+  if (n === first) replay.resolved.set(replay.currents[0]);
+  for (let k = first + 1; k <= n; k++) {
+    resolve(out, replay.currents[k - first], hist, replay.velocities[k - first], W, H, p.alpha, p.mode, 1, k === n ? replay.mask : undefined);
+    if (k === n) break;
+    const s = hist;
+    hist = out;
+    out = s;
+  }
+  if (n > first) {
+    // Keep the last two where the record expects them, whatever the parity.
+    replay.resolved.set(out);
+    if (hist !== replay.previous) replay.previous.set(hist);
+  }
+  replay.key = key;
+  return replay;
+}
+
+const inspected = createTaaPixel();
+const reprojected = new Float64Array(4 * W * H);
+
+/** The resolve of pixel (x, y) at the frame of t: every step, from the replay's CPU copy. */
+export function inspect(p: ResolveParams, x: number, y: number): TaaPixel {
+  const r = runReplay(p);
+  const i = r.last - r.first;
+  const xi = Math.min(W - 1, Math.max(0, Math.round(x)));
+  const yi = Math.min(H - 1, Math.max(0, Math.round(y)));
+  inspectPixel(inspected, r.currents[i], r.previous, r.velocities[i], W, H, xi, yi, i === 0 ? 1 : p.alpha, p.mode);
+  if (i === 0) inspected.inside = false;
+  return inspected;
+}
+
+/** The reprojected history of the last frame (what the resolve reads before the mode), into a shared array. */
+export function reprojectedHistory(p: ResolveParams): Float64Array {
+  const r = runReplay(p);
+  const i = r.last - r.first;
+  return reproject(reprojected, r.previous, r.velocities[i], W, H, r.currents[i]);
+}
+
+export { effectiveFrames, historyDecay };
+
+/** Weight the run's first frame still has in the last one: (1 − α)^(frames − 1). */
+export function startWeight(alpha: number, frames: number): number {
+  return historyDecay(alpha, frames - 1);
+}
+
+/** Samples per pixel of the reference. */
+export const REFERENCE_SAMPLES = 64;
+const reference = new Float32Array(4 * W * H);
+let referenceKey = '';
+
+/** The frame at t made from Halton points 1 … 64 in every pixel, into a shared array. */
+export function referenceFrame(p: WorldParams & { t: number }): Float32Array {
+  const n = frameAt(p.t);
+  const key = `${p.motion}|${p.speed}|${n}`;
+  if (key !== referenceKey) {
+    renderFrame(reference, null, p, n, REFERENCE_SAMPLES);
+    referenceKey = key;
+  }
+  return reference;
+}
+
+/** PSNR of the resolved frame and of the raw frame at t against the 64-sample reference of the same frame. */
+export function qualityAt(p: ResolveParams): { resolved: number; raw: number } {
+  const r = runReplay(p);
+  const ref = referenceFrame(p);
+  return { resolved: psnr(r.resolved, ref, W, H), raw: psnr(r.currents[r.last - r.first], ref, W, H) };
+}

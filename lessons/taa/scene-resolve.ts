@@ -1,0 +1,211 @@
+/**
+ * The TAA picture: the replay's frames (model.ts, CPU) go through the GPU
+ * resolve (src/render/gpu/resolve.frag.glsl) with a half-float history
+ * ping-pong, and the result is shown texel for texel, magnified with nearest
+ * filtering. The other views (current frame, reprojected history, velocity,
+ * rejection mask) show the CPU copy. The picked pixel and its 3×3
+ * neighbourhood are outlined; a click picks a pixel (the x and y sliders do
+ * it from the keyboard).
+ */
+import { DataTexture, DoubleSide, GLSL3, Mesh, PlaneGeometry, RawShaderMaterial, Uniform, Vector2, Vector3, type Texture, type WebGLRenderer } from 'three';
+import { figureScene, whole } from '../../src/render/figure';
+import { targetSupport } from '../../src/render/gpu';
+import { flipRows, floatDataTexture, ResolveChain } from '../../src/render/gpu/taa-lesson';
+import type { SceneContext } from '../../src/render/stage';
+import { palette } from '../../src/render/theme';
+import { View2D } from '../../src/render/view';
+import { world, type Params } from './lesson';
+import { H, MODE_OPTIONS, referenceFrame, reprojectedHistory, runReplay, W, type ResolveParams } from './model';
+
+const vertexShader = `precision highp float;
+uniform mat4 modelViewMatrix;
+uniform mat4 projectionMatrix;
+in vec3 position;
+in vec2 uv;
+out vec2 vUv;
+void main() {
+  vUv = uv;
+  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+}`;
+
+// Texel-for-texel display with the picked pixel (ink) and its 3x3 box (mark) outlined.
+const fragmentShader = `precision highp float;
+uniform sampler2D image;
+uniform vec2 size;
+uniform vec2 pick;
+uniform float line;
+uniform vec3 ink;
+uniform vec3 mark;
+in vec2 vUv;
+out vec4 outColor;
+void main() {
+  vec2 q = vUv * size;
+  vec3 c = texelFetch(image, ivec2(clamp(floor(q), vec2(0.0), size - 1.0)), 0).rgb;
+  vec2 d = abs(q - pick - 0.5);
+  float r = max(d.x, d.y);
+  if (abs(r - 1.5) < line) c = mark;
+  if (abs(r - 0.5) < line) c = ink;
+  outColor = vec4(c, 1.0);
+}`;
+
+function rgb(hex: number): Vector3 {
+  return new Vector3(((hex >> 16) & 255) / 255, ((hex >> 8) & 255) / 255, (hex & 255) / 255);
+}
+const MASK = [rgb(palette.grid), rgb(palette.orange), rgb(palette.purple)];
+const WALL = rgb(palette.background);
+const RIGHT = rgb(palette.blue);
+const LEFT = rgb(palette.vermillion);
+/** Speed (px per frame) shown at full colour in the velocity view. */
+const V_FULL = 4;
+
+/** A view that brings the GPU history up to date just before it renders (also after a context restore). */
+class ResolveView extends View2D {
+  before: () => void = () => {};
+  override render(renderer: WebGLRenderer, canvasHeight: number): void {
+    this.before();
+    super.render(renderer, canvasHeight);
+  }
+}
+
+/** `show`: 'param' follows the Show control; 'reference' always shows the 64-sample reference. */
+export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'reference' = 'param') {
+  return figureScene(ctx, (kit) => {
+    const renderer = kit.stage.renderer;
+    const support = targetSupport(renderer, 'half');
+    const chain = kit.own(new ResolveChain(W, H, support.precision));
+    const shown = new Float32Array(4 * W * H);
+    const image = new Float32Array(4 * W * H);
+    const cpuTexture: DataTexture = kit.own(floatDataTexture(shown, W, H, 4));
+    const view = new ResolveView(0, W, 0, H, palette.panel);
+    const uniforms = {
+      image: new Uniform<Texture | null>(null),
+      size: new Uniform(new Vector2(W, H)),
+      pick: new Uniform(new Vector2(0, 0)),
+      line: new Uniform(0.08),
+      ink: new Uniform(rgb(palette.ink)),
+      mark: new Uniform(rgb(palette.yellow)),
+    };
+    const material = kit.own(new RawShaderMaterial({ glslVersion: GLSL3, vertexShader, fragmentShader, uniforms, side: DoubleSide }));
+    const geometry = kit.own(new PlaneGeometry(W, H));
+    const mesh = new Mesh(geometry, material);
+    mesh.position.set(W / 2, H / 2, 0);
+    view.scene.add(mesh);
+    let lastKey = '';
+    let gpuFor: ResolveParams | null = null;
+    // Render targets lose their contents with the context: replay again after a restore.
+    kit.stage.listen(renderer.domElement, 'webglcontextrestored', () => {
+      lastKey = '';
+    });
+    let showsGpu = false;
+    view.before = () => {
+      // Only the resolved view needs the GPU replay; it runs when that view is shown.
+      if (!gpuFor || !showsGpu) return;
+      const r = runReplay(gpuFor);
+      if (r.key === lastKey) return;
+      // Replay the same frames through the GPU resolve: the first is taken whole.
+      chain.reset();
+      for (let k = r.first; k <= r.last; k++) {
+        flipRows(chain.current, r.currents[k - r.first], W, H, 4);
+        flipRows(chain.velocity, r.velocities[k - r.first], W, H, 2, true);
+        chain.frame(renderer, gpuFor.alpha, gpuFor.mode, 1);
+      }
+      lastKey = r.key;
+    };
+
+    const canvas = kit.stage.canvas;
+    const at = [0, 0];
+    let downX = 0;
+    let downY = 0;
+    kit.stage.declareInput({ keys: 'A click on the picture picks the pixel to inspect; the arrow keys move it one pixel.' });
+    kit.stage.listen(canvas, 'pointerdown', (e) => {
+      downX = e.clientX;
+      downY = e.clientY;
+    });
+    kit.stage.listen(canvas, 'pointerup', (e) => {
+      if (Math.hypot(e.clientX - downX, e.clientY - downY) > 4) return;
+      const r = canvas.getBoundingClientRect();
+      const x = e.clientX - r.left;
+      const y = e.clientY - r.top;
+      if (!view.contains(x, y)) return;
+      view.toWorld(at, x, y);
+      const px = Math.floor(at[0]);
+      const py = Math.floor(H - at[1]);
+      if (px >= 0 && px < W && py >= 0 && py < H) kit.setParams({ px, py });
+    });
+    // The keyboard path: arrows move the inspected pixel.
+    let cur = { px: 0, py: 0 };
+    kit.stage.listen(canvas, 'keydown', (e) => {
+      const dir = ({ ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] } as Record<string, number[]>)[e.key];
+      if (!dir) return;
+      e.preventDefault();
+      const px = Math.min(W - 1, Math.max(0, cur.px + dir[0]));
+      const py = Math.min(H - 1, Math.max(0, cur.py + dir[1]));
+      kit.setParams({ px, py });
+      kit.stage.announce(`Inspected pixel ${px}, ${py}`);
+    });
+
+    /** Puts a core-order image (RGBA, row 0 at the top) on the CPU texture. */
+    function showCpu(src: ArrayLike<number>): void {
+      flipRows(shown, src, W, H, 4);
+      cpuTexture.needsUpdate = true;
+      uniforms.image.value = cpuTexture;
+    }
+
+    return {
+      views: [view],
+      gap: palette.grid,
+      layout(w, h) {
+        const r = whole(w, h);
+        view.layout(r.x, r.y, r.width, r.height);
+        // About 1.5 CSS px lines at any magnification.
+        uniforms.line.value = Math.min(0.25, 0.75 * view.unitsPerPixel);
+      },
+      draw(params) {
+        const p = world(params);
+        const r = runReplay(p);
+        gpuFor = p;
+        cur = { px: params.px, py: params.py };
+        const i = r.last - r.first;
+        const v = show === 'reference' ? 'reference' : params.view;
+        showsGpu = v === 'resolved';
+        if (v === 'reference') showCpu(referenceFrame(p));
+        else if (v === 'resolved') uniforms.image.value = chain.history.previous.texture;
+        else if (v === 'current') showCpu(r.currents[i]);
+        else if (v === 'history') showCpu(reprojectedHistory(p));
+        else if (v === 'velocity') {
+          const vel = r.velocities[i];
+          for (let k = 0; k < W * H; k++) {
+            const vx = vel[2 * k];
+            const s = Math.min(1, Math.hypot(vx, vel[2 * k + 1]) / V_FULL);
+            const c = vx >= 0 ? RIGHT : LEFT;
+            image[4 * k] = WALL.x + (c.x - WALL.x) * s;
+            image[4 * k + 1] = WALL.y + (c.y - WALL.y) * s;
+            image[4 * k + 2] = WALL.z + (c.z - WALL.z) * s;
+            image[4 * k + 3] = 1;
+          }
+          showCpu(image);
+        } else {
+          for (let k = 0; k < W * H; k++) {
+            const c = MASK[r.mask[k]];
+            image[4 * k] = c.x;
+            image[4 * k + 1] = c.y;
+            image[4 * k + 2] = c.z;
+            image[4 * k + 3] = 1;
+          }
+          showCpu(image);
+        }
+        uniforms.pick.value.set(params.px, H - 1 - params.py);
+        kit.labels.heading(view, v === 'reference' ? 'Reference' : MODE_OPTIONS[p.mode], `frame ${r.last} · ${VIEW_NOTE[v] ?? ''}`);
+      },
+    };
+  });
+}
+
+const VIEW_NOTE: Record<string, string> = {
+  resolved: 'resolved (GPU, half-float history)',
+  current: 'current frame, one jittered sample per pixel',
+  history: 'history reprojected, before the check',
+  velocity: 'velocity: blue moving right, red left',
+  mask: 'grey kept · orange moved · purple no history',
+  reference: '64 jittered samples per pixel (CPU)',
+};

@@ -1,0 +1,167 @@
+/**
+ * The TAA lesson's model (lessons/taa/model.ts) and the keyed answers and
+ * numbers of its text (lessons/taa/lesson.md), each computed here.
+ */
+import { describe, expect, it } from 'vitest';
+import { expectWithin, lessonQuestions } from '../helpers/lesson-md';
+import { createTaaPixel, effectiveFrames, historyDecay, inspectPixel, reproject, resolve, TAA_MODES } from '../../src/core/taa';
+import {
+  discXAt,
+  frameAt,
+  H,
+  inspect,
+  qualityAt,
+  renderFrame,
+  REPLAY,
+  replayStart,
+  runReplay,
+  startWeight,
+  W,
+  type ResolveParams,
+} from '../../lessons/taa/model';
+
+const lq = lessonQuestions('taa');
+const base: ResolveParams = { motion: 'object', speed: 2, jitter: true, mode: 'none', alpha: 0.1, t: 2.5 };
+
+describe('the model', () => {
+  it('frames, the replay window and the jitter are functions of t', () => {
+    expect(frameAt(2.5)).toBe(75);
+    expect(frameAt(-1)).toBe(0);
+    expect(frameAt(1e9)).toBe(240);
+    expect(replayStart(75)).toBe(75 - (REPLAY - 1));
+    expect(replayStart(3)).toBe(0);
+    const a = runReplay(base);
+    const copy = Float64Array.from(a.resolved);
+    runReplay({ ...base, t: 1 });
+    expect(Array.from(runReplay(base).resolved)).toEqual(Array.from(copy));
+  });
+
+  it('the velocity buffer: the disc moves by the difference of its positions, the wall stands still', () => {
+    const cur = new Float32Array(4 * W * H);
+    const vel = new Float32Array(2 * W * H);
+    renderFrame(cur, vel, base, 75);
+    const dx = discXAt(base, 75);
+    const inside = Math.floor(dx);
+    expect(vel[2 * (36 * W + inside)]).toBeCloseTo(dx - discXAt(base, 74), 6);
+    expect(vel[2 * (2 * W + 2)]).toBeCloseTo(0, 12);
+    renderFrame(cur, vel, { ...base, motion: 'pan' }, 10);
+    expect(vel[2 * (36 * W + inside)]).toBeCloseTo(-2, 12);
+  });
+
+  it('under a 2 px pan the two right columns have no history (the e2e spec counts 128)', () => {
+    const r = runReplay({ ...base, motion: 'pan' });
+    expect(r.mask.reduce((n, m) => n + (m === 2 ? 1 : 0), 0)).toBe(2 * H);
+  });
+
+  it('no rejection never moves a history; the default pixel was uncovered this frame and a clip moves it', () => {
+    expect(runReplay(base).mask.some((m) => m === 1)).toBe(false);
+    const none = inspect(base, 15, 36);
+    expect(none.rejected).toBe(false);
+    expect(none.current[1] - none.reprojected[1]).toBeGreaterThan(0.2);
+    for (const mode of ['rgb-clamp', 'ycocg-clamp', 'ycocg-clip', 'variance-clip'] as const) expect(inspect({ ...base, mode }, 15, 36).rejected).toBe(true);
+  });
+
+  it('the replay’s first frame keeps (1 − α)^31 = 0.0382 at α = 0.1', () => {
+    expect(startWeight(0.1, REPLAY)).toBeCloseTo(0.9 ** 31, 12);
+    expect(startWeight(0.1, REPLAY)).toBeCloseTo(0.0382, 4);
+  });
+});
+
+describe('numbers in the text', () => {
+  it('effective frames: 19 at α = 0.1, 49 at α = 0.04', () => {
+    expect(effectiveFrames(0.1)).toBeCloseTo(19, 12);
+    expect(effectiveFrames(0.04)).toBeCloseTo(49, 12);
+  });
+
+  it('half-lives: 6.6 frames at α = 0.1, 17.0 at α = 0.04', () => {
+    expect(Math.log(0.5) / Math.log(0.9)).toBeCloseTo(6.58, 2);
+    expect(Math.log(0.5) / Math.log(0.96)).toBeCloseTo(16.98, 2);
+  });
+
+  it('the PSNR table at frame 75, α = 0.1, 2 px per frame', () => {
+    const table: Record<string, number[]> = {
+      static: [30.35, 30.25, 30.25, 30.25, 28.84],
+      pan: [25.63, 25.63, 25.63, 25.63, 25.71],
+      object: [25.6, 26.96, 26.47, 26.69, 26.93],
+    };
+    for (const [motion, row] of Object.entries(table)) {
+      TAA_MODES.forEach((mode, i) => {
+        const q = qualityAt({ ...base, motion: motion as ResolveParams['motion'], mode });
+        expect(q.resolved, `${motion} ${mode}`).toBeCloseTo(row[i], 2);
+        expect(q.raw).toBeGreaterThan(15.5);
+        expect(q.raw).toBeLessThan(16);
+      });
+    }
+  });
+
+  it('a fractional pan (1.5 px per frame) blurs the history: several dB below the whole-pixel pan', () => {
+    const whole = qualityAt({ ...base, motion: 'pan', mode: 'ycocg-clip' }).resolved;
+    const half = qualityAt({ ...base, motion: 'pan', mode: 'ycocg-clip', speed: 1.5 });
+    expect(whole).toBeCloseTo(25.63, 2);
+    expect(half.resolved).toBeCloseTo(17.83, 2);
+  });
+
+  it('without jitter a still scene gains nothing: resolved = raw = 20.07 dB', () => {
+    const q = qualityAt({ ...base, motion: 'static', jitter: false, mode: 'ycocg-clip' });
+    expect(q.resolved).toBeCloseTo(20.07, 2);
+    expect(q.resolved - q.raw).toBeCloseTo(0, 9);
+  });
+});
+
+describe('the questions', () => {
+  it('Q6: TAA follows the velocity back, motion blur averages along it (the keyed option)', () => {
+    expect(lq.keyed('A game has both TAA')).toEqual(['TAA follows it backwards to fetch the history; motion blur averages colours along it']);
+    // reproject reads the history at x + ½ − v: backwards along the velocity.
+    const out = reproject(new Float64Array(8), Float64Array.from([0, 0, 0, 1, 1, 1, 1, 1]), Float64Array.from([0, 0, 1, 0]), 2, 1, new Float64Array(8));
+    expect(out[4]).toBe(0);
+  });
+
+  it('Q1: velocity (3, −2) at pixel (10, 20) fetches the history at y = 22.5, texel (7, 22) exactly', () => {
+    const w = 16;
+    const h = 32;
+    const history = new Float64Array(4 * w * h).map((_, i) => i);
+    const current = new Float64Array(4 * w * h);
+    const velocity = new Float64Array(2 * w * h);
+    velocity[2 * (20 * w + 10)] = 3;
+    velocity[2 * (20 * w + 10) + 1] = -2;
+    const d = inspectPixel(createTaaPixel(), current, history, velocity, w, h, 10, 20, 0.1, 'none');
+    expect(d.previous[1]).toBe(22.5);
+    expectWithin(d.previous[1], lq.numeric('At pixel $(10, 20)$'));
+    expect(d.previous[0]).toBe(7.5);
+    expect(Array.from(d.reprojected)).toEqual(Array.from(history.slice(4 * (22 * w + 7), 4 * (22 * w + 7) + 4)));
+  });
+
+  it('Q2: a flat neighbourhood clips any history to its colour, and the pixel takes it', () => {
+    const w = 3;
+    const h = 3;
+    const c = [0.2, 0.6, 0.4, 1];
+    const current = new Float64Array(4 * w * h).map((_, i) => c[i % 4]);
+    const history = new Float64Array(4 * w * h).map((_, i) => [0.9, 0.1, 0.3, 1][i % 4]);
+    const out = resolve(new Float64Array(4 * w * h), current, history, new Float64Array(2 * w * h), w, h, 0.1, 'ycocg-clip');
+    for (let k = 0; k < 3; k++) expect(out[4 * 4 + k]).toBeCloseTo(c[k], 12);
+    expect(lq.keyed('A pixel\'s nine current neighbours')).toEqual(['Exactly $\\mathbf c$']);
+    // The wrong option: the history unchanged would give 0.1·c + 0.9·h instead.
+    expect(Math.abs(out[4 * 4] - (0.1 * 0.2 + 0.9 * 0.9))).toBeGreaterThan(0.5);
+  });
+
+  it('Q3: α = 0.2 is worth 9 frames', () => {
+    expectWithin(effectiveFrames(0.2), lq.numeric('A renderer uses $\\alpha = 0.2$'));
+  });
+
+  it('Q4: with α = 0.1 the stale weight first drops below 1 % after 44 frames', () => {
+    expect(historyDecay(0.1, 43)).toBeGreaterThan(0.01);
+    expect(historyDecay(0.1, 44)).toBeLessThan(0.01);
+    expectWithin(Math.ceil(Math.log(0.01) / Math.log(0.9)), lq.numeric('With $\\alpha = 0.1$ and no rejection'));
+  });
+
+  it('Q5: a half-pixel pan averages two history texels with weights ½ and ½ (a blur repeated every frame)', () => {
+    const w = 4;
+    const h = 1;
+    const history = Float64Array.from([0, 0, 0, 1, 1, 1, 1, 1, 0, 0, 0, 1, 1, 1, 1, 1]);
+    const velocity = new Float64Array(2 * w * h).map((_, i) => (i % 2 === 0 ? 0.5 : 0));
+    const out = reproject(new Float64Array(4 * w * h), history, velocity, w, h, new Float64Array(4 * w * h));
+    // Pixel 2 reads half of texel 1 (white) and half of texel 2 (black).
+    expect(out[8]).toBeCloseTo(0.5, 12);
+    expect(lq.keyed('The camera pans at exactly half a pixel')).toEqual(['softer, because the history is re-filtered every frame']);
+  });
+});
