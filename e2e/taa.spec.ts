@@ -35,7 +35,7 @@ test.describe('lesson taa', () => {
       expect(num(await readout(page, 'resolve', 'effective frames'))).toBeCloseTo(19, 5);
       const ghost = (await hashes(page, ['resolve'])).resolve;
       await set(page, { mode: 'ycocg-clip' });
-      expect(Number(await readout(page, 'resolve', 'pixels whose history was moved'))).toBeGreaterThan(100);
+      expect(Number(await readout(page, 'resolve', 'pixels whose history was moved'))).toBeGreaterThan(20);
       expect((await hashes(page, ['resolve'])).resolve).not.toBe(ghost);
     });
 
@@ -57,7 +57,7 @@ test.describe('lesson taa', () => {
         expect(await readout(page, 'inspector', 'resolved RGB')).toBe(f(d.resolved));
         // Uncovered by the disc this frame: no rejection keeps the disc's history, the clip moves it.
         expect(d.rejected).toBe(mode !== 'none');
-        expect(await readout(page, 'inspector', 'verdict')).toBe(d.rejected ? 'moved into the box' : 'kept');
+        expect(await readout(page, 'inspector', 'verdict')).toBe(d.moved ? 'moved into the box' : 'kept');
       }
       // The GPU picture (half-float history) shows the CPU's resolved colour at that pixel's centre.
       await reveal(page, 'inspector');

@@ -149,7 +149,7 @@ export default defineLesson({
           { label: 'reprojected history RGB', value: d.inside ? triple(d.reprojected) : '—' },
           { label: `box in ${space}`, value: `[${triple(d.lo)}] … [${triple(d.hi)}]` },
           { label: `history in ${space}`, value: d.inside ? `${triple(d.before)} → ${triple(d.after)}` : '—' },
-          { label: 'verdict on the history', value: !d.inside ? 'none (current taken)' : d.rejected ? 'moved into the box' : 'kept', emphasis: d.rejected },
+          { label: 'verdict on the history', value: !d.inside ? 'none (current taken)' : d.moved ? 'moved into the box' : 'kept', emphasis: d.moved },
           { label: 'resolved RGB', value: triple(d.resolved) },
         ];
       },
@@ -157,7 +157,7 @@ export default defineLesson({
     quality: {
       title: 'Quality against a 64-sample reference',
       description:
-        'The reference: the same frame made from 64 jittered samples per pixel, against which the readouts measure the peak signal-to-noise ratio of the resolved frame and of the raw one-sample frame, for the mode, motion, weight and time set in the first figure.',
+        'The reference: the same frame made from 64 jittered samples per pixel, against which the readouts measure the peak signal-to-noise ratio of the resolved frame and of the raw one-sample frame, for the mode, motion, speed, jitter, weight and time set in the first figure.',
       controls: [],
       stage: { antialias: false },
       scene: (ctx) => createResolveScene(ctx, 'reference'),

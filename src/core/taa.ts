@@ -258,8 +258,15 @@ export interface TaaPixel {
   reprojected: Float64Array;
   /** The history after the mode (RGBA; alpha unchanged). */
   treated: Float64Array;
-  /** True when the mode moved the history. */
+  /** True when the mode moved the history (then it is taken from `after`, not kept as fetched). */
   rejected: boolean;
+  /**
+   * True when the mode moved the history by more than {@link MOVED_EPS} in a
+   * channel: what the mask and the inspector call "moved". A converged
+   * history sits within rounding of its box (α·c + (1 − α)·c is not always
+   * exactly c) and gets clamped by an ulp; that is not a rejection to show.
+   */
+  moved: boolean;
   /** The colour space of the box: 'rgb' for 'none' and 'rgb-clamp', else 'ycocg'. */
   space: 'rgb' | 'ycocg';
   /** The neighbourhood box in that space (min/max, or μ ± γσ); shown but unused under 'none'. */
@@ -272,6 +279,9 @@ export interface TaaPixel {
   resolved: Float64Array;
 }
 
+/** A history moved by less than this in every channel (about a quarter of an 8-bit step) counts as kept in the mask. */
+export const MOVED_EPS = 1e-3;
+
 /** A fresh {@link TaaPixel} record to pass to {@link inspectPixel}. */
 export function createTaaPixel(): TaaPixel {
   return {
@@ -282,6 +292,7 @@ export function createTaaPixel(): TaaPixel {
     reprojected: new Float64Array(4),
     treated: new Float64Array(4),
     rejected: false,
+    moved: false,
     space: 'rgb',
     lo: new Float64Array(3),
     hi: new Float64Array(3),
@@ -404,6 +415,8 @@ function resolveAt(
   else if (ycocg) yCoCgToRgb(d.treated, d.after);
   else for (let c = 0; c < 3; c++) d.treated[c] = d.after[c];
   d.treated[3] = d.reprojected[3];
+  d.moved = false;
+  if (d.rejected) for (let c = 0; c < 3; c++) if (Math.abs(d.treated[c] - d.reprojected[c]) > MOVED_EPS) d.moved = true;
 
   if (!d.inside) {
     // No history: the pixel starts again from the current frame.
@@ -483,7 +496,7 @@ export function resolve<T extends Out>(
       resolveAt(px, current, history, velocity, width, height, x, y, alpha, mode, gamma);
       const k = 4 * (y * width + x);
       for (let c = 0; c < 4; c++) out[k + c] = px.resolved[c];
-      if (mask) mask[y * width + x] = px.inside ? (px.rejected ? 1 : 0) : 2;
+      if (mask) mask[y * width + x] = px.inside ? (px.moved ? 1 : 0) : 2;
     }
   }
   return out;

@@ -67,6 +67,24 @@ describe('the model', () => {
   });
 });
 
+describe('the rejection mask', () => {
+  it('a still scene that has converged shows almost no moved history under any check (rounding-size clamps are not shown)', () => {
+    for (const mode of ['rgb-clamp', 'ycocg-clamp', 'ycocg-clip'] as const) {
+      const r = runReplay({ ...base, motion: 'static', mode });
+      let moved = 0;
+      for (const m of r.mask) if (m === 1) moved++;
+      expect(moved, mode).toBeLessThan(0.01 * W * H);
+    }
+  });
+  it('the swinging disc under a clip moves the history of its trail', () => {
+    const r = runReplay({ ...base, mode: 'ycocg-clip' });
+    let moved = 0;
+    for (const m of r.mask) if (m === 1) moved++;
+    // 43 pixels at the defaults: the disc's trail, not the whole converged wall.
+    expect(moved).toBeGreaterThan(20);
+  });
+});
+
 describe('numbers in the text', () => {
   it('effective frames: 19 at α = 0.1, 49 at α = 0.04', () => {
     expect(effectiveFrames(0.1)).toBeCloseTo(19, 12);
