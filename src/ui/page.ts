@@ -410,7 +410,7 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     f.used.clear();
     f.scene?.update(f.view, changed);
     f.stage?.invalidate();
-    for (const p of f.plots) p.update(f.view, fullPlots);
+    for (const p of f.plots) p.update(f.view, fullPlots, changed);
     if (readouts && f.readouts && f.def.readouts) writeReadouts(f.readouts, f.def.readouts(f.view));
   }
 

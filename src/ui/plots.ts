@@ -11,8 +11,12 @@ import { css, palette } from '../render/theme';
 
 export interface LivePlot<P> {
   element: HTMLElement;
-  /** dataChanged=false moves only the cursor (the clock ticking). */
-  update(params: Readonly<P>, dataChanged: boolean): void;
+  /**
+   * dataChanged=false moves only the cursor (the clock ticking). `changed`
+   * names the parameters that changed (null: any may have): the data is
+   * computed again only when one it read has.
+   */
+  update(params: Readonly<P>, dataChanged: boolean, changed?: ReadonlySet<string> | null): void;
   dispose(): void;
 }
 
@@ -45,7 +49,23 @@ export function createPlot<P>(def: PlotDef<P>, params: Readonly<P>): LivePlot<P>
   figure.append(caption, yLabel, chart, summary, details);
 
   let cursorX = def.cursor ? def.cursor(params) : NaN;
-  let data: PlotData = def.data(params);
+  // What def.data read last time: a slider its data does not depend on (a
+  // cursor, say) moves the cursor without the data being computed again,
+  // which for a measured curve can mean a hundred skinned meshes.
+  let dataKeys = new Set<PropertyKey>();
+  const readData = (p: Readonly<P>): PlotData => {
+    const keys = new Set<PropertyKey>();
+    const spy = new Proxy(p as object, {
+      get(t, k, r) {
+        keys.add(k);
+        return Reflect.get(t, k, r);
+      },
+    }) as Readonly<P>;
+    const d = def.data(spy);
+    dataKeys = keys;
+    return d;
+  };
+  let data: PlotData = readData(params);
 
   const cursorPlugin: uPlot.Plugin = {
     hooks: {
@@ -122,12 +142,21 @@ export function createPlot<P>(def: PlotDef<P>, params: Readonly<P>): LivePlot<P>
 
   return {
     element: figure,
-    update(p, dataChanged) {
+    update(p, dataChanged, changed = null) {
       params = p;
       if (def.cursor) cursorX = def.cursor(p);
       if (dataChanged) {
-        data = def.data(p);
-        plot.setData(toAligned(data));
+        // Data that read no parameter depends on something else: always recompute it.
+        let stale = changed === null || dataKeys.size === 0;
+        if (changed) for (const k of changed) if (dataKeys.has(k)) stale = true;
+        if (stale) {
+          data = readData(p);
+          plot.setData(toAligned(data));
+        } else {
+          // Read them again, so the page still knows this figure depends on them.
+          for (const k of dataKeys) void (p as Record<PropertyKey, unknown>)[k];
+          plot.redraw(false, false);
+        }
         writeText();
       } else {
         plot.redraw(false, false);
