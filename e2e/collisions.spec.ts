@@ -5,47 +5,34 @@
  * momentum and keeps energy only at e = 1, and the pairs figure counts the
  * pairs the groups allow and restores its time from the URL.
  */
-import type { Page } from '@playwright/test';
-import { expect, frame, hashes, openLesson, params, reveal, test } from './helpers';
+import { expect, frame, hashes, openLesson, params, readout, reveal, setParams, test } from './helpers';
 
 const URL = 'lessons/collisions/';
 
-/** The text of the readout whose label starts with `label` in a figure. */
-async function readout(page: Page, figure: string, label: string): Promise<string> {
-  const starts = new RegExp(`^${label.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}`);
-  const item = page.locator(`figure[data-figure="${figure}"] .readout`).filter({ has: page.locator('dt', { hasText: starts }) });
-  await expect(item, `${figure}: readout "${label}"`).toHaveCount(1);
-  return (await item.locator('dd').textContent())?.trim() ?? '';
-}
-
-async function set(page: Page, values: Record<string, unknown>): Promise<void> {
-  await page.evaluate((v) => {
-    for (const [k, x] of Object.entries(v)) window.__lesson!.setParam(k, x);
-  }, values);
-  await frame(page);
-}
+/** The readout whose label starts with `label` (another label may contain it further on). */
+const startsWith = (label: string) => new RegExp(`^${label.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}`);
 
 test.describe('lesson collisions', () => {
   test('tunnelling by phase and method, the keys on the tunnel canvas, the slides’ rule against conservative advancement, the response, the pairs', async ({ page }) => {
     await test.step('the tunnel: the default phase jumps the wall, another phase or the sweep finds it', async () => {
       await openLesson(page, URL, { reveal: false });
       await reveal(page, 'tunnel');
-      expect(await readout(page, 'tunnel', 'discrete')).toBe('missed: passed through the wall');
-      expect(await readout(page, 'tunnel', 'P(miss) of discrete testing')).toBe('0.550');
+      expect(await readout(page, 'tunnel', startsWith('discrete'))).toBe('missed: passed through the wall');
+      expect(await readout(page, 'tunnel', startsWith('P(miss) of discrete testing'))).toBe('0.550');
       const missed = (await hashes(page, ['tunnel'])).tunnel;
-      await set(page, { phase: 0.2 });
+      await setParams(page, { phase: 0.2 });
       // Frame 3 at x = −r + 0.2·v·Δt = 0.033 m, inside −0.1 … 0.2 m.
-      expect(await readout(page, 'tunnel', 'discrete')).toBe('found at sample 3, t = 0.073 s');
+      expect(await readout(page, 'tunnel', startsWith('discrete'))).toBe('found at sample 3, t = 0.073 s');
       const found = (await hashes(page, ['tunnel'])).tunnel;
       expect(found).not.toBe(missed);
-      await set(page, { phase: 0.6, method: 'continuous' });
+      await setParams(page, { phase: 0.6, method: 'continuous' });
       // The sweep finds the contact at t = 2Δt, whatever the phase.
-      expect(await readout(page, 'tunnel', 'continuous')).toBe('found at time of impact, t = 0.067 s');
+      expect(await readout(page, 'tunnel', startsWith('continuous'))).toBe('found at time of impact, t = 0.067 s');
       await expect.poll(() => page.evaluate(() => location.search)).toContain('method=continuous');
     });
 
     await test.step('the arrow keys on the focused tunnel canvas shift the frames and change the speed', async () => {
-      await set(page, { method: 'discrete' });
+      await setParams(page, { method: 'discrete' });
       const canvas = page.locator('figure[data-figure="tunnel"] [data-stage] canvas');
       await canvas.focus();
       await page.keyboard.press('ArrowRight');
@@ -59,36 +46,36 @@ test.describe('lesson collisions', () => {
     await test.step('the slides’ rule jumps the band at 20 m/s; conservative advancement finds the wall; at 10 m/s both do', async () => {
       await openLesson(page, `${URL}?speed=20`, { reveal: false });
       await reveal(page, 'adaptive');
-      expect(await readout(page, 'adaptive', 'slides’ rule')).toBe('missed: passed through the wall, 5 samples');
-      expect(await readout(page, 'adaptive', 'conservative advancement')).toBe('found at sample 3, t = 0.067 s, 3 samples');
-      expect(await readout(page, 'adaptive', 'the slides’ rule can miss above')).toBe('15.0 m/s = (e + 2r + h)/Δt');
-      await set(page, { speed: 10 });
-      expect(await readout(page, 'adaptive', 'slides’ rule')).toMatch(/^found at sample \d+/);
+      expect(await readout(page, 'adaptive', startsWith('slides’ rule'))).toBe('missed: passed through the wall, 5 samples');
+      expect(await readout(page, 'adaptive', startsWith('conservative advancement'))).toBe('found at sample 3, t = 0.067 s, 3 samples');
+      expect(await readout(page, 'adaptive', startsWith('the slides’ rule can miss above'))).toBe('15.0 m/s = (e + 2r + h)/Δt');
+      await setParams(page, { speed: 10 });
+      expect(await readout(page, 'adaptive', startsWith('slides’ rule'))).toMatch(/^found at sample \d+/);
     });
 
     await test.step('the response keeps momentum always and energy only at e = 1; moving apart, no impulse', async () => {
       await openLesson(page, `${URL}?restitution=1`, { reveal: false });
       await reveal(page, 'response');
-      expect(await readout(page, 'response', 'momentum before → after')).toBe('1.00 → 1.00 kg·m/s');
-      expect(await readout(page, 'response', 'kinetic energy before → after')).toBe('9.50 → 9.50 J');
+      expect(await readout(page, 'response', startsWith('momentum before → after'))).toBe('1.00 → 1.00 kg·m/s');
+      expect(await readout(page, 'response', startsWith('kinetic energy before → after'))).toBe('9.50 → 9.50 J');
       const elastic = (await hashes(page, ['response'])).response;
-      await set(page, { restitution: 0.8 });
-      expect(await readout(page, 'response', 'kinetic energy before → after')).toBe('9.50 → 6.13 J');
-      expect(await readout(page, 'response', 'momentum before → after')).toBe('1.00 → 1.00 kg·m/s');
+      await setParams(page, { restitution: 0.8 });
+      expect(await readout(page, 'response', startsWith('kinetic energy before → after'))).toBe('9.50 → 6.13 J');
+      expect(await readout(page, 'response', startsWith('momentum before → after'))).toBe('1.00 → 1.00 kg·m/s');
       expect((await hashes(page, ['response'])).response).not.toBe(elastic);
-      await set(page, { v2: 5 });
-      expect(await readout(page, 'response', 'impulse J')).toBe('none: the balls already move apart');
+      await setParams(page, { v2: 5 });
+      expect(await readout(page, 'response', startsWith('impulse J'))).toBe('none: the balls already move apart');
     });
 
     await test.step('the pairs: groups cut 435 pairs to 300; a time in the URL restores the picture', async () => {
       await openLesson(page, `${URL}?bodies=30&groups=across&pairsTime=5`, { reveal: false });
       await reveal(page, 'pairs');
-      expect(await readout(page, 'pairs', 'all pairs N(N−1)/2')).toBe('435');
-      expect(await readout(page, 'pairs', 'pairs the groups allow')).toBe('300');
-      const tests = Number(await readout(page, 'pairs', 'box tests sweep and prune made'));
+      expect(await readout(page, 'pairs', startsWith('all pairs N(N−1)/2'))).toBe('435');
+      expect(await readout(page, 'pairs', startsWith('pairs the groups allow'))).toBe('300');
+      const tests = Number(await readout(page, 'pairs', startsWith('box tests sweep and prune made')));
       expect(tests).toBeLessThan(300);
       const at5 = (await hashes(page, ['pairs'])).pairs;
-      await set(page, { pairsTime: 6 });
+      await setParams(page, { pairsTime: 6 });
       expect((await hashes(page, ['pairs'])).pairs).not.toBe(at5);
       await openLesson(page, `${URL}?bodies=30&groups=across&pairsTime=5`, { reveal: false });
       expect((await hashes(page, ['pairs'])).pairs).toBe(at5);

@@ -203,3 +203,26 @@ export async function frame(page: Page): Promise<void> {
   await page.evaluate(() => window.__lesson!.frame());
 }
 
+
+/**
+ * The text of the one readout of `figure` whose label contains `label`, or
+ * matches it when a RegExp; fails unless exactly one matches. Trimmed unless
+ * `trim` is false (a matrix readout's columns start with spaces).
+ */
+export async function readout(page: Page, figure: string, label: string | RegExp, trim = true): Promise<string> {
+  const item = page.locator(`figure[data-figure="${figure}"] .readout`).filter({ has: page.locator('dt', { hasText: label }) });
+  await expect(item, `${figure}: readout "${label}"`).toHaveCount(1);
+  const text = (await item.locator('dd').textContent()) ?? '';
+  return trim ? text.trim() : text;
+}
+
+/** Sets parameters through the test hook, then renders and waits a frame. */
+export async function setParams(page: Page, values: Record<string, unknown>): Promise<void> {
+  await page.evaluate((v) => {
+    for (const [k, x] of Object.entries(v)) window.__lesson!.setParam(k, x);
+  }, values);
+  await frame(page);
+}
+
+/** The number at the start of a readout, read with its true minus sign. */
+export const num = (s: string): number => Number.parseFloat(s.replace('−', '-'));

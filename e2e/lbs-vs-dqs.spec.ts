@@ -9,24 +9,9 @@ import type { Page } from '@playwright/test';
 import { DEG } from '../src/core/angles';
 import { lbsRadiusRatio } from '../src/core/skinning';
 import { measure } from '../lessons/lbs-vs-dqs/model';
-import { expect, frame, hashes, openLesson, params, reveal, test } from './helpers';
+import { expect, frame, hashes, num, openLesson, params, readout, reveal, setParams, test } from './helpers';
 
 const URL = 'lessons/lbs-vs-dqs/';
-
-async function readout(page: Page, figure: string, label: string): Promise<string> {
-  const item = page.locator(`figure[data-figure="${figure}"] .readout`).filter({ has: page.locator('dt', { hasText: label }) });
-  await expect(item, `${figure}: readout "${label}"`).toHaveCount(1);
-  return (await item.locator('dd').textContent())?.trim() ?? '';
-}
-
-async function set(page: Page, values: Record<string, unknown>): Promise<void> {
-  await page.evaluate((v) => {
-    for (const [k, x] of Object.entries(v)) window.__lesson!.setParam(k, x);
-  }, values);
-  await frame(page);
-}
-
-const num = (s: string) => Number.parseFloat(s.replace('−', '-'));
 
 /** The GPU numbers in a figure's view headings: joint r′/r and max |GPU − CPU| per visible view, in order. */
 async function gpu(page: Page, figure: string): Promise<{ title: string; radius: number; error: number }[]> {
@@ -62,7 +47,7 @@ test.describe('lesson lbs-vs-dqs', () => {
     await test.step('179° and 181°: LBS pinches alike, DQS turns the joint ring +89.5° then −89.5°', async () => {
       const seen: Record<number, string> = {};
       for (const twist of [179, 181]) {
-        await set(page, { twist });
+        await setParams(page, { twist });
         expect(num(await readout(page, 'twist', 'LBS r′/r, measured (CPU)'))).toBeCloseTo(lbsRadiusRatio(0.5, 179 * DEG), 3);
         expect(num(await readout(page, 'twist', 'DQS turns the joint ring by'))).toBeCloseTo(twist === 179 ? 89.5 : -89.5, 1);
         const [lbs, dqs] = await gpu(page, 'twist');
@@ -76,7 +61,7 @@ test.describe('lesson lbs-vs-dqs', () => {
 
     await test.step('the elbow: LBS loses volume and thins at the joint, DQS keeps both', async () => {
       await reveal(page, 'elbow');
-      await set(page, { elbow: 90 });
+      await setParams(page, { elbow: 90 });
       // The same limb skinned here in Node by src/core.
       const m = measure(1.6, 0, 90);
       expect(m.lbs.volume).toBeLessThan(0.96);
@@ -94,7 +79,7 @@ test.describe('lesson lbs-vs-dqs', () => {
 
     await test.step('Show: one method at a time changes the picture, and a link restores it', async () => {
       await reveal(page, 'twist');
-      await set(page, { twist: 120 });
+      await setParams(page, { twist: 120 });
       const both = (await hashes(page, ['twist'])).twist;
       await page.locator('figure[data-figure="twist"] select[data-param="show"]').selectOption('dqs');
       await frame(page);

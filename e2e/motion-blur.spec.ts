@@ -5,25 +5,10 @@
  * are the measured ones; the shutter figure conserves energy, its complex
  * profile moves with the keyboard, and the wrong estimator moves the centroid.
  */
-import type { Page } from '@playwright/test';
 import { wagonWheelStep } from '../src/core/sampling';
-import { expect, frame, hashes, openLesson, params, reveal, test } from './helpers';
+import { expect, frame, hashes, num, openLesson, params, readout, reveal, setParams, test } from './helpers';
 
 const URL = 'lessons/motion-blur/';
-
-async function readout(page: Page, figure: string, label: string): Promise<string> {
-  const item = page.locator(`figure[data-figure="${figure}"] .readout`).filter({ has: page.locator('dt', { hasText: label }) });
-  await expect(item, `${figure}: readout "${label}"`).toHaveCount(1);
-  return (await item.locator('dd').textContent())?.trim() ?? '';
-}
-const num = (s: string) => Number.parseFloat(s.replace('−', '-'));
-
-async function set(page: Page, values: Record<string, unknown>): Promise<void> {
-  await page.evaluate((v) => {
-    for (const [k, x] of Object.entries(v)) window.__lesson!.setParam(k, x);
-  }, values);
-  await frame(page);
-}
 
 test.describe('lesson motion-blur', () => {
   test('wagon wheel rule and frames, GPU strips and error slopes, energy, the complex profile by keyboard, estimators', async ({ page }) => {
@@ -37,20 +22,20 @@ test.describe('lesson motion-blur', () => {
       expect(num(await readout(page, 'wheel', 'apparent speed'))).toBeCloseTo(-0.2, 3);
       expect(await readout(page, 'wheel', 'exposure of a 180° shutter')).toBe('1/48 s');
       for (const [turns, spokes, fps] of [[4, 6, 24], [1, 6, 24], [2.9, 8, 24], [7.3, 5, 30]]) {
-        await set(page, { turns, spokes, fps });
+        await setParams(page, { turns, spokes, fps });
         const rule = wagonWheelStep(spokes, turns, fps);
         expect(num(await readout(page, 'wheel', 'rule δ')), `f = ${turns}`).toBeCloseTo(rule, 3);
         expect(num(await readout(page, 'wheel', 'measured between frames')), `f = ${turns}`).toBeCloseTo(rule, 3);
       }
-      await set(page, { turns: 4, spokes: 6, fps: 24 });
+      await setParams(page, { turns: 4, spokes: 6, fps: 24 });
       expect(await readout(page, 'wheel', 'the spokes look')).toBe('standing still');
       // One whole turn per frame: even the coloured spoke is back in place, so frames 30 and 31 look alike.
-      await set(page, { turns: 12, fps: 12, wheelTime: 30 / 12 });
+      await setParams(page, { turns: 12, fps: 12, wheelTime: 30 / 12 });
       expect(await readout(page, 'wheel', 'the spokes look')).toBe('standing still');
       const still = (await hashes(page, ['wheel'])).wheel;
-      await set(page, { wheelTime: 31 / 12 });
+      await setParams(page, { wheelTime: 31 / 12 });
       expect((await hashes(page, ['wheel'])).wheel, 'a whole turn per frame: the next frame looks the same').toBe(still);
-      await set(page, { turns: 11.8 });
+      await setParams(page, { turns: 11.8 });
       const back = (await hashes(page, ['wheel'])).wheel;
       expect(back).not.toBe(still);
       await expect.poll(() => page.evaluate(() => location.search)).toContain('turns=11.8');
@@ -69,17 +54,17 @@ test.describe('lesson motion-blur', () => {
       expect(num(await readout(page, 'sampling', 'error at N = 4 ÷ error at N = 16'))).toBeCloseTo(2, 0);
       const seen = new Set<string>();
       for (const samples of ['1', '4', '16', '64']) {
-        await set(page, { samples });
+        await setParams(page, { samples });
         seen.add((await hashes(page, ['sampling'])).sampling);
       }
       expect(seen.size, 'each N draws its own strips').toBe(4);
       const perPixel = (await hashes(page, ['sampling'])).sampling;
-      await set(page, { sharing: 'frame' });
+      await setParams(page, { sharing: 'frame' });
       expect((await hashes(page, ['sampling'])).sampling).not.toBe(perPixel);
-      await set(page, { pixel: 'point' });
+      await setParams(page, { pixel: 'point' });
       expect(num(await readout(page, 'sampling', 'slope, stratified'))).toBeCloseTo(-1.04, 1);
       // Nothing moves: every strategy is exact.
-      await set(page, { travel: 0 });
+      await setParams(page, { travel: 0 });
       expect(await readout(page, 'sampling', 'slope, random')).toBe('exact (no error)');
       const snap = await page.evaluate(() => window.__lesson!.snapshot(['sampling']).sampling);
       expect(snap.nonBackground).toBeGreaterThan(0.02);
@@ -89,19 +74,19 @@ test.describe('lesson motion-blur', () => {
       await openLesson(page, `${URL}?profile=linear-open&samples=16&travel=12`, { reveal: false });
       await reveal(page, 'shutter');
       for (const travel of [0, 6, 24]) {
-        await set(page, { travel });
+        await setParams(page, { travel });
         expect(num(await readout(page, 'shutter', 'Σ exact'))).toBeCloseTo(4, 3);
         expect(num(await readout(page, 'shutter', 'Σ estimate'))).toBeCloseTo(4, 3);
       }
-      await set(page, { travel: 12 });
+      await setParams(page, { travel: 12 });
       expect(num(await readout(page, 'shutter', 'centroid, exact'))).toBeCloseTo(14.007, 2);
       expect(num(await readout(page, 'shutter', 'centroid, estimate'))).toBeCloseTo(14, 2);
-      await set(page, { weighting: 'uniform' });
+      await setParams(page, { weighting: 'uniform' });
       expect(num(await readout(page, 'shutter', 'centroid, estimate'))).toBeCloseTo(13.909, 2);
-      await set(page, { weighting: 'both' });
+      await setParams(page, { weighting: 'both' });
       expect(num(await readout(page, 'shutter', 'centroid, estimate'))).toBeCloseTo(14.962, 2);
 
-      await set(page, { profile: 'complex', weighting: 'importance' });
+      await setParams(page, { profile: 'complex', weighting: 'importance' });
       const before = (await params(page)).shape as number[][];
       const pic = (await hashes(page, ['shutter'])).shutter;
       const canvas = page.locator('figure[data-figure="shutter"] canvas').first();
@@ -118,12 +103,12 @@ test.describe('lesson motion-blur', () => {
     });
 
     await test.step('the post-process loses energy the reference keeps, and equals it when nothing moves', async () => {
-      await set(page, { travel: 12 });
+      await setParams(page, { travel: 12 });
       await reveal(page, 'post');
       expect(num(await readout(page, 'post', 'Σ reference'))).toBeCloseTo(10, 3);
       expect(await readout(page, 'post', 'energy kept by the post-process')).toBe('67.7 %');
       const moving = (await hashes(page, ['post'])).post;
-      await set(page, { travel: 0 });
+      await setParams(page, { travel: 0 });
       expect(await readout(page, 'post', 'energy kept by the post-process')).toBe('100.0 %');
       expect(num(await readout(page, 'post', 'RMS error against the reference'))).toBe(0);
       expect((await hashes(page, ['post'])).post).not.toBe(moving);

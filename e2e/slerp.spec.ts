@@ -4,27 +4,12 @@
  * shrinking quaternion), and the branch readout (great arc, nlerp fallback
  * for q0 ≈ q1, the antipodal case without the flip).
  */
-import type { Page } from '@playwright/test';
-import { expect, frame, hashes, openLesson, params, resetToDefaults, reveal, test } from './helpers';
+import { expect, frame, hashes, openLesson, params, readout, resetToDefaults, reveal, setParams, test } from './helpers';
 
 const URL = 'lessons/slerp/';
 
-/** The text of the readout with this label in a figure. */
-async function readout(page: Page, figure: string, label: string): Promise<string> {
-  const item = page.locator(`figure[data-figure="${figure}"] .readout`).filter({ has: page.locator('dt', { hasText: label }) });
-  await expect(item, `${figure}: readout "${label}"`).toHaveCount(1);
-  return (await item.locator('dd').textContent())?.trim() ?? '';
-}
-
 /** The number at the start of a readout such as "85.0°". */
 const degrees = (s: string) => Number.parseFloat(s.replace('−', '-'));
-
-async function set(page: Page, values: Record<string, unknown>): Promise<void> {
-  await page.evaluate((v) => {
-    for (const [k, x] of Object.entries(v)) window.__lesson!.setParam(k, x);
-  }, values);
-  await frame(page);
-}
 
 test.describe('lesson slerp', () => {
   test('shortest path, the half-way point, nlerp lag, lerp shrinking and the method checkboxes, each opened from its own URL on one page', async ({ page }) => {
@@ -54,7 +39,7 @@ test.describe('lesson slerp', () => {
     await test.step('at t = 0.5 slerp has turned exactly half the total; nlerp catches up there too', async () => {
       await openLesson(page, `${URL}?t=0.5`, { reveal: false });
       for (const angle of [170, 100, 300]) {
-        await set(page, { angle, shortestPath: angle < 180 });
+        await setParams(page, { angle, shortestPath: angle < 180 });
         const total = degrees(await readout(page, 'compare', 'slerp turns in all'));
         expect(total).toBeCloseTo(angle, 1);
         const half = degrees(await readout(page, 'compare', 'slerp: angle from q₀'));
@@ -72,7 +57,7 @@ test.describe('lesson slerp', () => {
     await test.step('lerp’s quaternion shrinks to cos(ω/2) halfway', async () => {
       await openLesson(page, `${URL}?angle=180&t=0.5`, { reveal: false });
       expect(Number(await readout(page, 'arc', '|lerp q(t)|'))).toBeCloseTo(Math.SQRT1_2, 3);
-      await set(page, { t: 0 });
+      await setParams(page, { t: 0 });
       expect(Number(await readout(page, 'arc', '|lerp q(t)|'))).toBeCloseTo(1, 3);
     });
 
@@ -84,12 +69,12 @@ test.describe('lesson slerp', () => {
         const base = (await hashes(page, ['arc'])).arc;
         const seen = new Set([base]);
         for (const name of ['showLerp', 'showNlerp', 'showSlerp']) {
-          await set(page, { showLerp: true, showNlerp: true, showSlerp: true, [name]: false });
+          await setParams(page, { showLerp: true, showNlerp: true, showSlerp: true, [name]: false });
           const h = (await hashes(page, ['arc'])).arc;
           expect(seen.has(h), `${name} off gives a picture of its own`).toBe(false);
           seen.add(h);
         }
-        await set(page, { showLerp: false, showNlerp: false, showSlerp: false });
+        await setParams(page, { showLerp: false, showNlerp: false, showSlerp: false });
         const snap = await page.evaluate(() => window.__lesson!.snapshot(['arc']).arc);
         expect(snap.nonBackground).toBeGreaterThan(0.01);
       });
@@ -101,20 +86,20 @@ test.describe('lesson slerp', () => {
         expect(await branch()).toBe('great arc');
         expect(await emphasised()).toBe(0);
         for (const angle of [0, 0.1]) {
-          await set(page, { angle });
+          await setParams(page, { angle });
           expect(await branch(), `rotation ${angle}°`).toBe('nearly parallel: nlerp fallback');
           expect(await readout(page, 'arc', 'slerp branch')).toBe('nearly parallel: nlerp fallback');
           expect(await emphasised()).toBe(1);
         }
         // Just above the threshold (ω ≈ 0.081°, rotations of about 0.16°) the formula is used.
-        await set(page, { angle: 0.2 });
+        await setParams(page, { angle: 0.2 });
         expect(await branch()).toBe('great arc');
         // A full turn is the identity: with the flip it falls back too; without it, q1 = −q0.
-        await set(page, { angle: 360 });
+        await setParams(page, { angle: 360 });
         expect(await branch()).toBe('nearly parallel: nlerp fallback');
-        await set(page, { shortestPath: false });
+        await setParams(page, { shortestPath: false });
         expect(await branch()).toContain('antipodal: arc not unique');
-        await set(page, { angle: 359.9 });
+        await setParams(page, { angle: 359.9 });
         expect(await branch()).toContain('nearly antipodal');
       });
     });

@@ -5,26 +5,10 @@
  * the speed), the inspector agreeing with src/core's inspectPixel on the
  * same replay, picking a pixel with a click, and a URL restoring the state.
  */
-import type { Page } from '@playwright/test';
 import { inspect, type ResolveParams } from '../lessons/taa/model';
-import { expect, frame, hashes, openLesson, params, reveal, test } from './helpers';
+import { expect, frame, hashes, num, openLesson, params, readout, reveal, setParams, test } from './helpers';
 
 const URL = 'lessons/taa/';
-
-async function readout(page: Page, figure: string, label: string): Promise<string> {
-  const item = page.locator(`figure[data-figure="${figure}"] .readout`).filter({ has: page.locator('dt', { hasText: label }) });
-  await expect(item, `${figure}: readout "${label}"`).toHaveCount(1);
-  return (await item.locator('dd').textContent())?.trim() ?? '';
-}
-
-async function set(page: Page, values: Record<string, unknown>): Promise<void> {
-  await page.evaluate((v) => {
-    for (const [k, x] of Object.entries(v)) window.__lesson!.setParam(k, x);
-  }, values);
-  await frame(page);
-}
-
-const num = (s: string) => Number.parseFloat(s.replace('−', '-'));
 
 test.describe('lesson taa', () => {
   test('ghosting and its rejection, pixels entering the frame, the inspector against the core, a click and a link', async ({ page }) => {
@@ -34,24 +18,24 @@ test.describe('lesson taa', () => {
       expect(await readout(page, 'resolve', 'frame n')).toBe('75 (replayed from 44)');
       expect(num(await readout(page, 'resolve', 'effective frames'))).toBeCloseTo(19, 5);
       const ghost = (await hashes(page, ['resolve'])).resolve;
-      await set(page, { mode: 'ycocg-clip' });
+      await setParams(page, { mode: 'ycocg-clip' });
       expect(Number(await readout(page, 'resolve', 'pixels whose history was moved'))).toBeGreaterThan(20);
       expect((await hashes(page, ['resolve'])).resolve).not.toBe(ghost);
     });
 
     await test.step('a pan of 2 px per frame: the two right-hand columns have no history (2 × 64 pixels)', async () => {
-      await set(page, { motion: 'pan', speed: 2 });
+      await setParams(page, { motion: 'pan', speed: 2 });
       expect(await readout(page, 'resolve', 'pixels without history')).toBe('128');
-      await set(page, { speed: 3 });
+      await setParams(page, { speed: 3 });
       expect(await readout(page, 'resolve', 'pixels without history')).toBe('192');
     });
 
     await test.step('the inspector on a pixel the disc uncovered this frame agrees with inspectPixel on the same replay', async () => {
       const base: ResolveParams = { motion: 'object', speed: 2, jitter: true, mode: 'none', alpha: 0.1, t: 2.5 };
-      await set(page, { ...base, px: 15, py: 36 });
+      await setParams(page, { ...base, px: 15, py: 36 });
       const f = (a: ArrayLike<number>) => [a[0], a[1], a[2]].map((v) => v.toFixed(3).replace('-', '−')).join(', ');
       for (const mode of ['none', 'ycocg-clip'] as const) {
-        await set(page, { mode });
+        await setParams(page, { mode });
         const d = inspect({ ...base, mode }, 15, 36);
         expect(await readout(page, 'inspector', 'reprojected history RGB')).toBe(f(d.reprojected));
         expect(await readout(page, 'inspector', 'resolved RGB')).toBe(f(d.resolved));
@@ -94,7 +78,7 @@ test.describe('lesson taa', () => {
     });
 
     await test.step('a link restores the state, readouts and pixels', async () => {
-      await set(page, { mode: 'variance-clip', t: 3, px: 20, py: 30, view: 'mask' });
+      await setParams(page, { mode: 'variance-clip', t: 3, px: 20, py: 30, view: 'mask' });
       const search = await page.evaluate(() => location.search);
       const before = await hashes(page, ['resolve']);
       const text = await readout(page, 'inspector', 'resolved RGB');

@@ -5,9 +5,9 @@
  * ping-pong), and hands back the float readback with row 0 at the top, which
  * the spec compares with the CPU accumulation (lessons/motion-blur/model.ts).
  */
-import { WebGLRenderer } from 'three';
 import { FloatReadback } from '../../src/render/gpu';
 import { BarAccumulation, floatBlendSupported, type AccumulationMode } from '../../src/render/gpu/motion-blur';
+import { kitRenderer } from './_renderer';
 
 export interface AccumulateInput {
   width: number;
@@ -34,13 +34,7 @@ declare global {
   }
 }
 
-const canvas = document.createElement('canvas');
-canvas.width = 4;
-canvas.height = 4;
-canvas.setAttribute('aria-hidden', 'true');
-document.querySelector('main')!.append(canvas);
-const renderer = new WebGLRenderer({ canvas, antialias: false });
-renderer.setPixelRatio(1);
+const renderer = kitRenderer();
 const readback = new FloatReadback();
 
 window.__kitAccumulate = {

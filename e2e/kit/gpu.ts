@@ -17,9 +17,9 @@ import {
   RawShaderMaterial,
   RGBAFormat,
   Scene,
-  WebGLRenderer,
 } from 'three';
 import { createTaaResolvePass, createTarget, FloatReadback, renderablePrecisions, TaaChain, targetSupport, type TargetPrecision } from '../../src/render/gpu';
+import { kitRenderer } from './_renderer';
 
 export interface PassInput {
   width: number;
@@ -62,13 +62,7 @@ declare global {
   }
 }
 
-const canvas = document.createElement('canvas');
-canvas.width = 4;
-canvas.height = 4;
-canvas.setAttribute('aria-hidden', 'true');
-document.querySelector('main')!.append(canvas);
-const renderer = new WebGLRenderer({ canvas, antialias: false });
-renderer.setPixelRatio(1);
+const renderer = kitRenderer();
 renderer.setClearColor(0x000000, 0);
 const readback = new FloatReadback();
 

@@ -6,10 +6,10 @@
  * float readback back, for e2e/resolve-gpu.spec.ts to compare with resolve()
  * in src/core/taa.ts. Everything made is disposed again.
  */
-import { WebGLRenderer } from 'three';
 import type { TaaMode } from '../../src/core/taa';
 import { createTarget, FloatReadback, renderablePrecisions, targetSupport, type TargetPrecision } from '../../src/render/gpu';
 import { RESOLVE_MODE_INDEX, createResolvePass, flipRows, floatDataTexture } from '../../src/render/gpu/taa-lesson';
+import { kitRenderer } from './_renderer';
 
 export interface ResolveInput {
   width: number;
@@ -35,13 +35,7 @@ declare global {
   }
 }
 
-const canvas = document.createElement('canvas');
-canvas.width = 4;
-canvas.height = 4;
-canvas.setAttribute('aria-hidden', 'true');
-document.querySelector('main')!.append(canvas);
-const renderer = new WebGLRenderer({ canvas, antialias: false });
-renderer.setPixelRatio(1);
+const renderer = kitRenderer();
 const readback = new FloatReadback();
 
 window.__kitResolve = {

@@ -6,9 +6,10 @@
  * uploaded, so the spec can run the CPU reference (src/core/skinning.ts) on
  * exactly the same numbers (window.__kitSkinning). Everything made is disposed again.
  */
-import { BufferGeometry, Float32BufferAttribute, Uint16BufferAttribute, WebGLRenderer } from 'three';
+import { BufferGeometry, Float32BufferAttribute, Uint16BufferAttribute } from 'three';
 import { renderablePrecisions, type TargetPrecision } from '../../src/render/gpu';
 import { BoneUniforms, SkinReadback, type SkinningMethod } from '../../src/render/gpu/skinning';
+import { kitRenderer } from './_renderer';
 
 export interface SkinInput {
   method: SkinningMethod;
@@ -43,13 +44,7 @@ declare global {
   }
 }
 
-const canvas = document.createElement('canvas');
-canvas.width = 4;
-canvas.height = 4;
-canvas.setAttribute('aria-hidden', 'true');
-document.querySelector('main')!.append(canvas);
-const renderer = new WebGLRenderer({ canvas, antialias: false });
-renderer.setPixelRatio(1);
+const renderer = kitRenderer();
 
 window.__kitSkinning = {
   renderable: renderablePrecisions(renderer),
