@@ -307,7 +307,96 @@ const px = createTaaPixel();
 const nb = new Float64Array(27); // the 9 neighbours, 3 channels, in the box's space
 const tmp = new Float64Array(3);
 
-/** The whole resolve of pixel (x, y) into `d` (inputs already validated). */
+/**
+ * The current frame in the box's space (YCoCg, or RGB for 'none' and
+ * 'rgb-clamp'), 3 numbers per pixel: `resolve` converts each pixel once,
+ * not once per neighbour (nine times). Grown on demand.
+ */
+let boxSpace = new Float64Array(0);
+/** Per pixel min/max of the 3×3 neighbourhood in boxSpace (min and max are exact, so a separable 3×1 then 1×3 pass gives the same box). */
+let boxLo = new Float64Array(0);
+let boxHi = new Float64Array(0);
+let rowLo = new Float64Array(0);
+let rowHi = new Float64Array(0);
+
+function fillMinMaxBoxes(width: number, height: number): void {
+  const n = width * height;
+  if (boxLo.length < 3 * n) {
+    boxLo = new Float64Array(3 * n);
+    boxHi = new Float64Array(3 * n);
+    rowLo = new Float64Array(3 * n);
+    rowHi = new Float64Array(3 * n);
+  }
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const a = 3 * (y * width + Math.max(x - 1, 0));
+      const b = 3 * (y * width + x);
+      const e = 3 * (y * width + Math.min(x + 1, width - 1));
+      for (let c = 0; c < 3; c++) {
+        rowLo[b + c] = Math.min(boxSpace[a + c], boxSpace[b + c], boxSpace[e + c]);
+        rowHi[b + c] = Math.max(boxSpace[a + c], boxSpace[b + c], boxSpace[e + c]);
+      }
+    }
+  }
+  for (let y = 0; y < height; y++) {
+    const up = Math.max(y - 1, 0) * width;
+    const down = Math.min(y + 1, height - 1) * width;
+    for (let x = 0; x < width; x++) {
+      const a = 3 * (up + x);
+      const b = 3 * (y * width + x);
+      const e = 3 * (down + x);
+      for (let c = 0; c < 3; c++) {
+        boxLo[b + c] = Math.min(rowLo[a + c], rowLo[b + c], rowLo[e + c]);
+        boxHi[b + c] = Math.max(rowHi[a + c], rowHi[b + c], rowHi[e + c]);
+      }
+    }
+  }
+}
+
+function fillBoxSpace(current: ArrayLike<number>, n: number, ycocg: boolean): void {
+  if (boxSpace.length < 3 * n) boxSpace = new Float64Array(3 * n);
+  for (let p = 0; p < n; p++) {
+    tmp[0] = current[4 * p];
+    tmp[1] = current[4 * p + 1];
+    tmp[2] = current[4 * p + 2];
+    if (ycocg) rgbToYCoCg(tmp, tmp);
+    boxSpace[3 * p] = tmp[0];
+    boxSpace[3 * p + 1] = tmp[1];
+    boxSpace[3 * p + 2] = tmp[2];
+  }
+}
+
+/** The 3×3 neighbourhood of (x, y) into `nb`, edges repeated (nine samples always), from the current frame or from boxSpace. */
+function gatherNeighbourhood(current: ArrayLike<number> | null, width: number, height: number, x: number, y: number, ycocg: boolean): void {
+  for (let j = 0; j < 3; j++) {
+    const yy = Math.min(Math.max(y + j - 1, 0), height - 1);
+    for (let i = 0; i < 3; i++) {
+      const xx = Math.min(Math.max(x + i - 1, 0), width - 1);
+      const s = 3 * (3 * j + i);
+      if (!current) {
+        const b = 3 * (yy * width + xx);
+        nb[s] = boxSpace[b];
+        nb[s + 1] = boxSpace[b + 1];
+        nb[s + 2] = boxSpace[b + 2];
+        continue;
+      }
+      const k = 4 * (yy * width + xx);
+      tmp[0] = current[k];
+      tmp[1] = current[k + 1];
+      tmp[2] = current[k + 2];
+      if (ycocg) rgbToYCoCg(tmp, tmp);
+      nb[s] = tmp[0];
+      nb[s + 1] = tmp[1];
+      nb[s + 2] = tmp[2];
+    }
+  }
+}
+
+/**
+ * The whole resolve of pixel (x, y) into `d` (inputs already validated). The
+ * neighbourhood comes from the current frame, or from boxSpace when
+ * `fromBoxSpace` (filled by `resolve` for the same frame and space).
+ */
 function resolveAt(
   d: TaaPixel,
   current: ArrayLike<number>,
@@ -320,6 +409,7 @@ function resolveAt(
   alpha: number,
   mode: TaaMode,
   gamma: number,
+  from: 'current' | 'boxSpace' | 'boxes' = 'current',
 ): void {
   const p = y * width + x;
   for (let c = 0; c < 4; c++) d.current[c] = current[4 * p + c];
@@ -330,30 +420,13 @@ function resolveAt(
   d.inside = reprojectAt(d.reprojected, 0, history, velocity, width, height, current, x, y);
   const ycocg = mode !== 'none' && mode !== 'rgb-clamp';
   d.space = ycocg ? 'ycocg' : 'rgb';
-
-  // The 3×3 neighbourhood of the current frame, edges repeated: nine samples always.
-  for (let j = 0; j < 3; j++) {
-    const yy = Math.min(Math.max(y + j - 1, 0), height - 1);
-    for (let i = 0; i < 3; i++) {
-      const xx = Math.min(Math.max(x + i - 1, 0), width - 1);
-      const k = 4 * (yy * width + xx);
-      const s = 3 * (3 * j + i);
-      if (ycocg) {
-        tmp[0] = current[k];
-        tmp[1] = current[k + 1];
-        tmp[2] = current[k + 2];
-        rgbToYCoCg(tmp, tmp);
-        nb[s] = tmp[0];
-        nb[s + 1] = tmp[1];
-        nb[s + 2] = tmp[2];
-      } else {
-        nb[s] = current[k];
-        nb[s + 1] = current[k + 1];
-        nb[s + 2] = current[k + 2];
-      }
+  if (from === 'boxes') {
+    for (let c = 0; c < 3; c++) {
+      d.lo[c] = boxLo[3 * p + c];
+      d.hi[c] = boxHi[3 * p + c];
     }
-  }
-  for (let c = 0; c < 3; c++) {
+  } else gatherNeighbourhood(from === 'boxSpace' ? null : current, width, height, x, y, ycocg);
+  for (let c = 0; from !== 'boxes' && c < 3; c++) {
     let lo = Infinity;
     let hi = -Infinity;
     for (let s = c; s < 27; s += 3) {
@@ -491,9 +564,25 @@ export function resolve<T extends Out>(
   if (mask) checkArray('resolve', 'mask', mask, width * height, false);
   const o = out as ArrayLike<number>;
   check(o !== current && o !== history, 'resolve: out must not be the current frame or the history (their neighbours are read later)');
+  if (mode === 'none') {
+    // No box to build: what resolveAt gives for 'none', without the neighbourhood.
+    for (let y = 0; y < height; y++) {
+      for (let x = 0; x < width; x++) {
+        const k = 4 * (y * width + x);
+        const inside = reprojectAt(px.reprojected, 0, history, velocity, width, height, current, x, y);
+        const h = px.reprojected;
+        for (let c = 0; c < 4; c++) out[k + c] = inside ? alpha * current[k + c] + (1 - alpha) * h[c] : current[k + c];
+        if (mask) mask[y * width + x] = inside ? 0 : 2;
+      }
+    }
+    return out;
+  }
+  fillBoxSpace(current, width * height, mode !== 'rgb-clamp');
+  const from = mode === 'variance-clip' ? 'boxSpace' : 'boxes';
+  if (from === 'boxes') fillMinMaxBoxes(width, height);
   for (let y = 0; y < height; y++) {
     for (let x = 0; x < width; x++) {
-      resolveAt(px, current, history, velocity, width, height, x, y, alpha, mode, gamma);
+      resolveAt(px, current, history, velocity, width, height, x, y, alpha, mode, gamma, from);
       const k = 4 * (y * width + x);
       for (let c = 0; c < 4; c++) out[k + c] = px.resolved[c];
       if (mask) mask[y * width + x] = px.inside ? (px.moved ? 1 : 0) : 2;

@@ -324,6 +324,29 @@ describe('resolve', () => {
       FC_PARAMS,
     );
   });
+  it(`equals inspectPixel bit for bit, mask included, in every mode, for Float32 and Float64 inputs (seed ${SEED})`, () => {
+    // resolve converts the frame to the box's space once and skips the box under 'none'; inspectPixel does neither.
+    fc.assert(
+      fc.property(dims, modeArb, fc.double({ min: 0, max: 1, noNaN: true }), fc.boolean(), ({ w, h, seed }, mode, alpha, f32) => {
+        const c64 = image(seed, w, h, 0, 1);
+        const c = f32 ? Float32Array.from(c64) : c64;
+        const hh = image(seed + 1, w, h, -0.5, 1.5);
+        const v = velocities(seed + 2, w, h, 1.5);
+        const mask = new Uint8Array(w * h);
+        const out = resolve(new Float64Array(4 * w * h), c, hh, v, w, h, alpha, mode, 1, mask);
+        const d = createTaaPixel();
+        for (let y = 0; y < h; y++) {
+          for (let x = 0; x < w; x++) {
+            inspectPixel(d, c, hh, v, w, h, x, y, alpha, mode);
+            const k = 4 * (y * w + x);
+            expect(Array.from(out.subarray(k, k + 4))).toEqual(Array.from(d.resolved));
+            expect(mask[y * w + x]).toBe(d.inside ? (d.moved ? 1 : 0) : 2);
+          }
+        }
+      }),
+      FC_PARAMS,
+    );
+  });
   it("zero velocity and α = 0 leave the history unchanged under 'none'", () => {
     const c = image32(31, 6, 5);
     const hh = image32(32, 6, 5, -2, 3);
