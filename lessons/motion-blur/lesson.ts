@@ -260,7 +260,7 @@ export default defineLesson({
     post: {
       title: 'Motion blur as a post-process, against the accumulated reference',
       description:
-        'One row of pixels: a bright bar moving to the right in front of a static bar of half brightness. A line shows the exact exposure, which accumulating many instants of the shutter converges to: a long dim streak, which, past 14 pixels of travel, also passes over the static bar. Columns show the post-process: one sharp frame at mid-exposure, each pixel averaged along its own velocity from the velocity buffer shown below. The blur stays inside the bar as it is at mid-exposure, so the streak is too short and energy is lost, and the static bar stays sharp where the streak should pass over it. Readouts give the energy of both and the error.',
+        'One row of pixels: a bright bar moving to the right in front of a static bar of half brightness. A line shows the exact exposure, which accumulating many instants of the shutter converges to: a long dim streak, which, past 14 pixels of travel, also passes over the static bar. Columns show the post-process: one sharp frame at mid-exposure, each pixel averaged along its own velocity from the velocity buffer shown at the bottom. Between them, a strip of cells shows the same row blurred on the GPU by the fragment shader velocity-blur.frag.glsl, one cell per pixel, from the background colour (0) to the ink colour (1); it matches the columns. The blur stays inside the bar as it is at mid-exposure, so the streak is too short and energy is lost, and the static bar stays sharp where the streak should pass over it. Readouts give the energy of both and the error.',
       controls: ['travel'],
       scene: createPostScene,
       readouts: (p) => {

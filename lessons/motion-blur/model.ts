@@ -16,6 +16,7 @@ import {
   profileTimes,
   SHUTTER_PRESETS,
   trapezoidShutter,
+  velocityBlur,
   type ShutterProfile,
   type TimeStrategy,
 } from '../../src/core/sampling';
@@ -301,29 +302,32 @@ export function postReference(out: Float64Array, travel: number): Float64Array {
   return out;
 }
 
+/** The velocity buffer of the row as a W × 1 image: (vx, vy) per pixel, vy = 0. */
+const postVelocity = new Float64Array(2 * POST_W);
+
 /**
  * The post-process: one sharp frame at the middle of the exposure, a
  * velocity buffer (the distance travelled during the exposure by what covers
- * each pixel centre: the moving bar's travel, or 0), and a gather blur: each
+ * each pixel centre: the moving bar's travel, or 0), and a gather blur,
+ * velocityBlur of src/core/sampling.ts on the row as a 48 × 1 image: each
  * pixel averages the sharp frame at K taps spread along its own velocity,
- * centred on it (nearest pixel, clamped to the row).
- * @param sharp, velocity receive the frame and the velocity buffer
+ * centred on it (nearest pixel, clamped to the row). The GPU pass
+ * velocity-blur.frag.glsl does the same on the same row.
+ * @param sharp, velocity receive the frame and the velocity buffer (1 number per pixel: vx)
  */
 export function postProcess(out: Float64Array, sharp: Float64Array, velocity: Float64Array, travel: number): Float64Array {
+  postInputs(sharp, velocity, travel);
+  for (let x = 0; x < POST_W; x++) {
+    postVelocity[2 * x] = velocity[x];
+    postVelocity[2 * x + 1] = 0;
+  }
+  return velocityBlur(out, sharp, postVelocity, POST_W, 1, 1);
+}
+
+/** The post-process's inputs: the sharp frame at mid-exposure and each pixel's velocity (vx; vy is 0). */
+export function postInputs(sharp: Float64Array, velocity: Float64Array, travel: number): void {
   for (let x = 0; x < POST_W; x++) {
     sharp[x] = postRadiance(x, travel, 0.5);
     velocity[x] = barCoverage(x, BAR_LEFT, BAR_WIDTH, travel, 0.5, 'point') > 0 ? travel : 0;
   }
-  for (let x = 0; x < POST_W; x++) {
-    const v = velocity[x];
-    const taps = Math.max(1, Math.ceil(Math.abs(v)) + 1);
-    let s = 0;
-    for (let j = 0; j < taps; j++) {
-      const offset = taps === 1 ? 0 : v * (j / (taps - 1) - 0.5);
-      const i = Math.min(POST_W - 1, Math.max(0, Math.round(x + offset)));
-      s += sharp[i];
-    }
-    out[x] = s / taps;
-  }
-  return out;
 }

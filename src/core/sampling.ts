@@ -578,3 +578,122 @@ export function shutterInterval<T extends Out>(out: T, t: number, exposure: numb
   out[1] = t1 + exposure;
   return out;
 }
+
+// ---------------------------------------------------------------- motion blur as a post-process
+
+/**
+ * The longest velocity {@link velocityBlur} accepts, in pixels: it takes
+ * ⌈|v|⌉ + 1 taps, and the GPU pass (velocity-blur.frag.glsl) loops over at
+ * most MAX_BLUR_VELOCITY + 1 of them.
+ */
+export const MAX_BLUR_VELOCITY = 1023;
+
+/**
+ * The number of taps the blur takes along a velocity (vx, vy): K = ⌈|v|⌉ + 1,
+ * at least 1 (a still pixel is its own single tap). ⌈|v|⌉ is found on
+ * q = vx² + vy² with whole numbers (the smallest n with n² ≥ q), not on a
+ * rounded square root, so an exact |v| = 5 from (3, 4) gives 6 taps on the
+ * CPU and on the GPU alike.
+ */
+export function blurTaps(vx: number, vy: number): number {
+  const q = vx * vx + vy * vy;
+  let n = Math.ceil(Math.sqrt(q));
+  // One step either way repairs a square root that rounded across a whole number.
+  if (n > 0 && (n - 1) * (n - 1) >= q) n--;
+  else if (n * n < q) n++;
+  return n + 1;
+}
+
+/**
+ * The pixel that tap j of K lands in, along one axis: the tap sits at
+ * p = x + ½ + v·(j/(K − 1) − ½) and falls in pixel ⌊p⌋, which is
+ * Math.round(x + v·(j/(K − 1) − ½)). A tap exactly on a pixel edge (every tap
+ * for an odd whole-pixel velocity lands on one) goes to the right, or down
+ * the image. Computed as ⌊N / 2(K − 1)⌋ with N = (2x + 1)(K − 1) + v(2j − (K − 1)),
+ * whose products are exact for velocities in whole, half or quarter pixels
+ * (as in the lesson; any float32 velocity of moderate size too), so an edge
+ * case is decided by arithmetic, not by the rounding of j/(K − 1). The GPU
+ * does the same steps in 32-bit floats, exact while v has at most about 16
+ * significant bits; past that the two may disagree only for a tap within
+ * float32 rounding of a pixel edge. (Math.round on the naive sum, or
+ * floor(x + offset + ½) in the shader, would round those edge cases either
+ * way: at 11 and 13 px of travel, float32 and float64 pick different pixels.)
+ */
+function tapPixel(x: number, v: number, j: number, k: number): number {
+  if (k === 1) return x;
+  const n = k - 1;
+  const den = 2 * n;
+  const num = (2 * x + 1) * n + v * (2 * j - n);
+  let i = Math.floor(num / den);
+  // The quotient may round across a whole number: the products are exact, so they decide.
+  if ((i + 1) * den <= num) i++;
+  else if (i * den > num) i--;
+  return i;
+}
+
+/**
+ * Motion blur as a post-process: a gather blur along a velocity buffer. Each
+ * pixel averages the sharp frame at K = ⌈|v|⌉ + 1 taps spread evenly along its
+ * own velocity v, centred on the pixel (from −v/2 to +v/2), each tap reading
+ * the nearest pixel (clamped to the image). Images are row-major, row 0 at
+ * the top, y down, pixel centres at (x + ½, y + ½).
+ *
+ * This is what a real-time renderer does after drawing one sharp frame; it is
+ * not the exposure integral: a pixel with velocity 0 next to a moving object
+ * gathers nothing from it, and what the frame hides cannot be gathered.
+ * @param out receives width·height·channels values; must not share memory with sharp
+ * @param sharp width·height·channels values (RGBA by default)
+ * @param velocity 2 per pixel (vx, vy), in pixels: the distance travelled
+ *   during the exposure by what the pixel shows; |v| ≤ MAX_BLUR_VELOCITY
+ * @param channels values per pixel, integer ≥ 1 (4: RGBA)
+ * @throws RangeError for sizes that do not match the arrays, aliasing,
+ *   non-finite values or a velocity longer than MAX_BLUR_VELOCITY
+ */
+export function velocityBlur<T extends Out>(
+  out: T,
+  sharp: ArrayLike<number>,
+  velocity: ArrayLike<number>,
+  width: number,
+  height: number,
+  channels = 4,
+): T {
+  check(Number.isInteger(width) && width >= 1, `velocityBlur: width must be an integer ≥ 1, got ${width}`);
+  check(Number.isInteger(height) && height >= 1, `velocityBlur: height must be an integer ≥ 1, got ${height}`);
+  check(Number.isInteger(channels) && channels >= 1, `velocityBlur: channels must be an integer ≥ 1, got ${channels}`);
+  const n = width * height;
+  check(sharp.length === n * channels, `velocityBlur: sharp holds ${sharp.length} numbers, a ${width}×${height} image of ${channels} channels needs ${n * channels}`);
+  check(velocity.length === 2 * n, `velocityBlur: velocity holds ${velocity.length} numbers, need ${2 * n} (2 per pixel)`);
+  check(out.length === n * channels, `velocityBlur: out holds ${out.length} numbers, need ${n * channels}`);
+  check(!sharesMemory(out, sharp), 'velocityBlur: out must not share memory with sharp (the blur reads neighbours it would already have overwritten)');
+  for (let i = 0; i < sharp.length; i++) check(Number.isFinite(sharp[i]), `velocityBlur: sharp[${i}] is ${sharp[i]}, not a finite number`);
+  for (let i = 0; i < n; i++) {
+    const vx = velocity[2 * i];
+    const vy = velocity[2 * i + 1];
+    check(Number.isFinite(vx) && Number.isFinite(vy), `velocityBlur: the velocity of pixel ${i} is (${vx}, ${vy}), not finite`);
+    check(vx * vx + vy * vy <= MAX_BLUR_VELOCITY * MAX_BLUR_VELOCITY, `velocityBlur: the velocity of pixel ${i} is longer than ${MAX_BLUR_VELOCITY} px`);
+  }
+  for (let y = 0; y < height; y++)
+    for (let x = 0; x < width; x++) {
+      const p = y * width + x;
+      const vx = velocity[2 * p];
+      const vy = velocity[2 * p + 1];
+      const k = blurTaps(vx, vy);
+      const o = p * channels;
+      for (let c = 0; c < channels; c++) out[o + c] = 0;
+      for (let j = 0; j < k; j++) {
+        const tx = Math.min(width - 1, Math.max(0, tapPixel(x, vx, j, k)));
+        const ty = Math.min(height - 1, Math.max(0, tapPixel(y, vy, j, k)));
+        const s = (ty * width + tx) * channels;
+        for (let c = 0; c < channels; c++) out[o + c] += sharp[s + c];
+      }
+      for (let c = 0; c < channels; c++) out[o + c] /= k;
+    }
+  return out;
+}
+
+/** Whether two arrays are views of overlapping memory (or the same plain array). */
+function sharesMemory(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
+  if (a === b) return true;
+  if (!ArrayBuffer.isView(a) || !ArrayBuffer.isView(b) || a.buffer !== b.buffer) return false;
+  return a.byteOffset < b.byteOffset + b.byteLength && b.byteOffset < a.byteOffset + a.byteLength;
+}

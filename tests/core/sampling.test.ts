@@ -24,8 +24,12 @@ import {
   trapezoidShutter,
   wagonWheelApparentSpeed,
   wagonWheelStep,
+  velocityBlur,
+  blurTaps,
+  MAX_BLUR_VELOCITY,
   type ShutterProfile,
 } from '../../src/core/sampling';
+import { rowBlur } from '../helpers/blur';
 import { EPS64, FC_PARAMS, SEED, expectClose } from '../helpers/tolerance';
 
 /** Composite Simpson on [a, b] with 2m intervals, split at the kinks so it is exact for piecewise quadratics. */
@@ -430,5 +434,154 @@ describe('shutter arithmetic', () => {
   });
   it('strategies are listed once each', () => {
     expect([...TIME_STRATEGIES].sort()).toEqual(['random', 'regular', 'stratified']);
+  });
+});
+
+describe('velocityBlur (motion blur as a post-process)', () => {
+  const rng = createRandom(SEED);
+  /** A seeded image and velocities in quarter pixels (what a Float32Array and the GPU hold exactly). */
+  function seeded(w: number, h: number, c: number, vmax: number) {
+    const sharp = new Float64Array(w * h * c).map(() => rng.next());
+    const velocity = new Float64Array(2 * w * h).map(() => Math.round((2 * rng.next() - 1) * vmax * 4) / 4);
+    return { sharp, velocity };
+  }
+  const sum = (a: ArrayLike<number>) => Array.from(a).reduce((p, q) => p + q, 0);
+
+  it('zero velocity is the identity; a constant image is a fixed point of any velocity', () => {
+    const { sharp, velocity } = seeded(7, 5, 4, 6);
+    expect(Array.from(velocityBlur(new Float64Array(140), sharp, new Float64Array(70), 7, 5))).toEqual(Array.from(sharp));
+    const grey = new Float64Array(140).fill(0.375);
+    expect(Array.from(velocityBlur(new Float64Array(140), grey, velocity, 7, 5))).toEqual(Array.from(grey));
+  });
+  it('taps: K = ⌈|v|⌉ + 1, decided on whole numbers (|(3, 4)| = 5 gives 6)', () => {
+    expect(blurTaps(0, 0)).toBe(1);
+    expect(blurTaps(0.01, 0)).toBe(2);
+    expect(blurTaps(1, 0)).toBe(2);
+    expect(blurTaps(-12, 0)).toBe(13);
+    expect(blurTaps(3, 4)).toBe(6);
+    expect(blurTaps(3, 4.0001)).toBe(7);
+    expect(blurTaps(0.5, -0.5)).toBe(2);
+  });
+  it('a hand-computed row: taps centred on the pixel, nearest pixel, clamped, edges go right', () => {
+    const sharp = [0, 1, 2, 3, 4];
+    const out = new Float64Array(5);
+    // Pixel 2, v = 2: K = 3 taps at offsets −1, 0, 1 → (1 + 2 + 3)/3 = 2.
+    // Pixel 0, v = −3: K = 4 taps at offsets 1.5, 0.5, −0.5, −1.5 → pixels 2, 1, 0, −1 → clamped 0: (2 + 1 + 0 + 0)/4.
+    // Pixel 4, v = 1: K = 2 taps at offsets −0.5, 0.5 → pixels 4, 5 → clamped 4: 4.
+    // Pixel 1, v = 0.5: K = 2 taps at −0.25, 0.25 → pixel 1 twice.
+    velocityBlur(out, sharp, [-3, 0, 0.5, 0, 2, 0, 0, 0, 1, 0], 5, 1, 1);
+    expect(Array.from(out)).toEqual([0.75, 1, 2, 3, 4]);
+    // Vertically the same rule, row 0 at the top: a column image, v = (0, 2) at its middle pixel.
+    const col = velocityBlur(new Float64Array(5), sharp, [0, 0, 0, 0, 0, 2, 0, 0, 0, 0], 1, 5, 1);
+    expect(col[2]).toBe(2);
+  });
+  it('a diagonal and two opposite velocities in 2D, by hand', () => {
+    // 4 × 4, one channel, sharp = index; pixel (1, 1) moves (2, 2): K = ⌈2√2⌉ + 1 = 4 taps at s = −½, −⅙, ⅙, ½:
+    // p = 1.5 + 2s = 0.5, 1.1667, 1.8333, 2.5 → pixels 0, 1, 1, 2 on both axes → indexes 0, 5, 5, 10.
+    const sharp = Array.from({ length: 16 }, (_, i) => i);
+    const velocity = new Float64Array(32);
+    velocity.set([2, 2], 2 * 5);
+    velocity.set([1, 0], 2 * 12); // (0, 3) → taps (0, 3) and (1, 3): 12, 13
+    velocity.set([-1, 0], 2 * 13); // (1, 3) → taps (1.5 ∓ ½) → 2, 1, as the edges go right: 14, 13
+    const out = velocityBlur(new Float64Array(16), sharp, velocity, 4, 4, 1);
+    expect(out[5]).toBe((0 + 5 + 5 + 10) / 4);
+    expect(out[12]).toBe(12.5);
+    expect(out[13]).toBe(13.5);
+    // The untouched pixels keep their value.
+    expect(out[0]).toBe(0);
+    expect(out[15]).toBe(15);
+  });
+  it(`the old rule and velocityBlur agree on every row off the edge cases; an edge case goes right (seed ${SEED})`, () => {
+    fc.assert(
+      fc.property(fc.array(fc.double({ min: -20, max: 20, noNaN: true }), { minLength: 1, maxLength: 24 }), (vs) => {
+        const w = vs.length;
+        const sharp = Float64Array.from(vs, (_, i) => (i * 7919) % 13);
+        const velocity = new Float64Array(2 * w);
+        vs.forEach((v, i) => (velocity[2 * i] = v));
+        const a = velocityBlur(new Float64Array(w), sharp, velocity, w, 1, 1);
+        const b = rowBlur(new Float64Array(w), sharp, vs);
+        // Random doubles never land a tap on a pixel edge, where only Math.round's float error would decide.
+        expectClose(a, b, EPS64);
+      }),
+      FC_PARAMS,
+    );
+    // v = 3 at pixel 0: taps at offsets −1.5, −0.5, 0.5, 1.5 → pixels −1, 0, 1, 2 (edges go right), −1 clamped to 0.
+    const out = velocityBlur(new Float64Array(4), [10, 20, 30, 40], [3, 0, 0, 0, 0, 0, 0, 0], 4, 1, 1);
+    expect(out[0]).toBe((10 + 10 + 20 + 30) / 4);
+  });
+  it(`energy: the blur keeps the image's sum when every pixel has the same velocity and no tap leaves the image (seed ${SEED})`, () => {
+    // Same velocity everywhere: the taps are a fixed set of shifts, each a permutation of the pixels away from the border.
+    fc.assert(
+      fc.property(fc.integer({ min: -8, max: 8 }), fc.integer({ min: -8, max: 8 }), (ax, ay) => {
+        const w = 24;
+        const h = 20;
+        const sharp = new Float64Array(w * h);
+        for (let y = 9; y < 11; y++) for (let x = 10; x < 14; x++) sharp[y * w + x] = 1; // a 4 × 2 bar on black
+        const velocity = new Float64Array(2 * w * h);
+        for (let i = 0; i < w * h; i++) velocity.set([ax / 2, ay / 2], 2 * i);
+        const out = velocityBlur(new Float64Array(w * h), sharp, velocity, w, h, 1);
+        expect(sum(out)).toBeCloseTo(8, 12);
+      }),
+      FC_PARAMS,
+    );
+    // Blur only where the bar is (the post-process's velocity buffer): the streak stays inside the silhouette and light is lost.
+    const w = 20;
+    const sharp = new Float64Array(w);
+    const velocity = new Float64Array(2 * w);
+    for (let x = 8; x < 12; x++) {
+      sharp[x] = 1;
+      velocity[2 * x] = 6;
+    }
+    const out = velocityBlur(new Float64Array(w), sharp, velocity, w, 1, 1);
+    expect(sum(out)).toBeLessThan(4 - 0.5);
+    for (let x = 0; x < w; x++) if (x < 8 || x >= 12) expect(out[x]).toBe(0);
+    // A uniform velocity pushing taps off the image clamps them onto the border pixel: the sum changes.
+    const edge = new Float64Array(8);
+    edge[7] = 1;
+    const uniform = new Float64Array(16);
+    for (let i = 0; i < 8; i++) uniform[2 * i] = 4;
+    expect(sum(velocityBlur(new Float64Array(8), edge, uniform, 8, 1, 1))).toBeGreaterThan(1);
+  });
+  it(`RGBA: each channel is blurred on its own, as one-channel images (seed ${SEED})`, () => {
+    const { sharp, velocity } = seeded(9, 6, 4, 5);
+    const rgba = velocityBlur(new Float32Array(9 * 6 * 4), sharp, velocity, 9, 6);
+    for (let c = 0; c < 4; c++) {
+      const one = velocityBlur(new Float64Array(54), sharp.filter((_, i) => i % 4 === c), velocity, 9, 6, 1);
+      expectClose(
+        rgba.filter((_, i) => i % 4 === c),
+        one,
+        1e-6,
+      );
+    }
+  });
+  it('inputs are left unchanged; out may be any array but must not share memory with sharp', () => {
+    const { sharp, velocity } = seeded(5, 4, 4, 4);
+    const s0 = Array.from(sharp);
+    const v0 = Array.from(velocity);
+    const out = new Array<number>(80).fill(Number.NaN);
+    expect(velocityBlur(out, sharp, velocity, 5, 4)).toBe(out);
+    expect(Array.from(sharp)).toEqual(s0);
+    expect(Array.from(velocity)).toEqual(v0);
+    expect(() => velocityBlur(sharp, sharp, velocity, 5, 4)).toThrow(/share memory/);
+    const buffer = new Float64Array(160);
+    buffer.set(sharp);
+    expect(() => velocityBlur(buffer.subarray(40, 120), buffer.subarray(0, 80), velocity, 5, 4)).toThrow(/share memory/);
+    // Separate halves of one buffer are fine.
+    expect(() => velocityBlur(buffer.subarray(80, 160), buffer.subarray(0, 80), velocity, 5, 4)).not.toThrow();
+  });
+  it('rejects bad sizes, NaN and too long a velocity with a clear RangeError', () => {
+    const img = new Float64Array(16);
+    const vel = new Float64Array(8);
+    expect(() => velocityBlur(new Float64Array(16), img, vel, 0, 4)).toThrow(RangeError);
+    expect(() => velocityBlur(new Float64Array(16), img, vel, 2.5, 4)).toThrow(/width/);
+    expect(() => velocityBlur(new Float64Array(16), img, vel, 2, NaN)).toThrow(/height/);
+    expect(() => velocityBlur(new Float64Array(16), img, vel, 2, 2, 0)).toThrow(/channels/);
+    expect(() => velocityBlur(new Float64Array(16), img, vel, 3, 2)).toThrow(/sharp holds 16/);
+    expect(() => velocityBlur(new Float64Array(16), img, new Float64Array(6), 2, 2)).toThrow(/velocity holds 6/);
+    expect(() => velocityBlur(new Float64Array(12), img, vel, 2, 2)).toThrow(/out holds 12/);
+    expect(() => velocityBlur(new Float64Array(16), img.map((v, i) => (i === 5 ? NaN : v)), vel, 2, 2)).toThrow(/sharp\[5\] is NaN/);
+    expect(() => velocityBlur(new Float64Array(16), img, vel.map((v, i) => (i === 3 ? Infinity : v)), 2, 2)).toThrow(/pixel 1.*not finite/);
+    expect(() => velocityBlur(new Float64Array(16), img, vel.map((v, i) => (i === 0 ? MAX_BLUR_VELOCITY + 1 : v)), 2, 2)).toThrow(/longer than 1023/);
+    expect(() => velocityBlur(new Float64Array(16), img, vel.map((v, i) => (i === 0 ? MAX_BLUR_VELOCITY : v)), 2, 2)).not.toThrow();
   });
 });

@@ -8,6 +8,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { exposureTime, shutterInterval, shutterSample, shutterWeight, wagonWheelApparentSpeed, wagonWheelStep } from '../../src/core/sampling';
+import { rowBlur } from '../helpers/blur';
 import { FC_PARAMS } from '../helpers/tolerance';
 import { expectWithin, lessonQuestions } from '../helpers/lesson-md';
 import {
@@ -20,6 +21,7 @@ import {
   IMAGE_H,
   measuredSpokeStep,
   POST_W,
+  postInputs,
   postProcess,
   postReference,
   profileOf,
@@ -277,5 +279,17 @@ describe('motion blur as a post-process', () => {
     postReference(ref, 24);
     expect(ref[27]).toBeGreaterThan(0.55);
     expect(post[27]).toBe(0.5);
+  });
+});
+
+describe('the post-process row', () => {
+  it('the lesson row (a 48 × 1 image, vy = 0) gives the same numbers as the figure’s own rule, at every travel', () => {
+    const sharp = new Float64Array(POST_W);
+    const vx = new Float64Array(POST_W);
+    for (let travel = 0; travel <= 24; travel++) {
+      postInputs(sharp, vx, travel);
+      const expected = rowBlur(new Float64Array(POST_W), sharp, vx);
+      expect(Array.from(postProcess(new Float64Array(POST_W), new Float64Array(POST_W), new Float64Array(POST_W), travel))).toEqual(Array.from(expected));
+    }
   });
 });

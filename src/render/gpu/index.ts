@@ -4,3 +4,4 @@ export { FullscreenPass } from './pass';
 export { FloatReadback } from './readback';
 export { CameraJitter } from './jitter';
 export { PingPong, TaaChain, createTaaResolvePass, type TaaChainOptions, type TaaUniforms } from './chain';
+export { VelocityBlur, createVelocityBlurPass, type VelocityBlurUniforms } from './velocity-blur';
