@@ -307,6 +307,8 @@ for (const lesson of lessons) {
         expect(await page.evaluate(() => location.search), 'the playback speed is a viewer preference, not state').not.toMatch(/speed/i);
       });
 
+      await test.step('computations on demand: Enter on the button, a table of finite numbers, marked stale when a parameter it read changes', () => computeCheck(page));
+
       // Last: it answers a question and loads the page again.
       await test.step('print: each figure a still with its labels, its plots, every explanation open', () => printCheck(page, lesson));
       await test.step('progress: an answer survives a reload and shows on the home page; "Forget my answers" forgets it', () => progressCheck(page, lesson));
@@ -414,6 +416,8 @@ for (const lesson of lessons) {
         await expect(page.locator('figure[data-figure]')).toHaveCount(1);
         await expect(fig.locator('[data-stage] canvas')).toBeVisible();
         await expect(fig.locator('.controls')).toBeVisible();
+        // A computation on demand is there in the embed too (computeCheck presses it on the lesson page).
+        for (const b of await fig.locator('.compute-button').all()) await expect(b, `${id}: its compute button`).toBeVisible();
         expect(Object.keys(await hashes(page))).toEqual([id]);
         await test.step(`axe: the embedded figure ${id}`, () => axe(page, `lessons/${lesson.slug}/?embed=1&figure=${id}`, { skipMath: true }));
       }
@@ -658,6 +662,10 @@ async function printCheck(page: Page, lesson: E2ELesson): Promise<void> {
           .map((l) => l.textContent!),
         plots: [...f.querySelectorAll<HTMLElement>('.plot canvas')].filter((c) => c.getBoundingClientRect().height > 0).length,
         plotsOnPage: f.querySelectorAll('.plot canvas').length,
+        // A computed table prints; a compute button never does (computeCheck ran before: every table is there).
+        computeTables: [...f.querySelectorAll<HTMLElement>('.compute.has-result table')].filter((t) => t.getBoundingClientRect().height > 0).length,
+        computed: f.querySelectorAll('.compute.has-result').length,
+        computeButtons: [...f.querySelectorAll<HTMLElement>('.compute-button')].filter((b) => b.getBoundingClientRect().height > 0).length,
       };
     }),
   );
@@ -666,6 +674,8 @@ async function printCheck(page: Page, lesson: E2ELesson): Promise<void> {
     expect(p.canvasHidden, p.id).toBe(true);
     expect(p.labels, `${p.id}: every label shown on screen is printed over the still`).toEqual(onScreen[i].labels);
     expect(p.plots, `${p.id}: plots print`).toBe(p.plotsOnPage);
+    expect(p.computeTables, `${p.id}: computed tables print`).toBe(p.computed);
+    expect(p.computeButtons, `${p.id}: no compute button on paper`).toBe(0);
   }
   // Every explanation is open and visible on paper, and closes again after.
   const reveals = page.locator('details.question-reveal');
@@ -675,6 +685,58 @@ async function printCheck(page: Page, lesson: E2ELesson): Promise<void> {
   await page.emulateMedia({ media: 'screen' });
   await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
   if (n > 1) await expect(reveals.nth(1)).not.toHaveAttribute('open', '');
+}
+
+/**
+ * Every figure with a computation (FigureDef.compute): focus its button, press
+ * Enter, wait for the table; check its caption, headers and a row of finite
+ * numbers; then change one parameter the run read (the box lists them in
+ * data-used) and see the table marked stale, and fresh again when it is put back.
+ */
+async function computeCheck(page: Page): Promise<void> {
+  const boxes = page.locator('figure[data-figure] .compute');
+  const n = await boxes.count();
+  if (n === 0) return;
+  const schema = await schemaOf(page);
+  for (let i = 0; i < n; i++) {
+    const box = boxes.nth(i);
+    const id = await box.evaluate((e) => e.closest('figure')!.getAttribute('data-figure'));
+    const button = box.locator('button.compute-button');
+    await button.focus();
+    await page.keyboard.press('Enter');
+    await expect(box, `${id}: the computation finishes`).toHaveAttribute('data-compute-state', 'done', { timeout: 20_000 });
+    await expect(box.locator('.compute-status'), `${id}: says what it computed for`).toHaveText(/^Computed for \S/);
+    expect(await button.evaluate((b) => b === document.activeElement && !b.hasAttribute('aria-disabled')), `${id}: the button keeps the focus, enabled again`).toBe(true);
+    const table = box.locator('table');
+    await expect(table.locator('caption'), `${id}: a caption`).toHaveText(/\S/);
+    const shape = await table.evaluate((t) => ({
+      cols: t.querySelectorAll('thead th[scope="col"]').length,
+      rows: [...t.querySelectorAll('tbody tr')].map((tr) => ({ header: !!tr.querySelector('th[scope="row"]'), cells: [...tr.querySelectorAll('td')].map((td) => td.textContent ?? '') })),
+    }));
+    expect(shape.rows.length, `${id}: rows`).toBeGreaterThan(0);
+    for (const r of shape.rows) {
+      expect(r.header, `${id}: each row has a th scope=row`).toBe(true);
+      expect(r.cells.length + 1, `${id}: a column heading per column`).toBe(shape.cols);
+    }
+    const finite = (c: string) => /^\s*[−-]?\d+(\.\d+)?/.test(c) && Number.isFinite(Number.parseFloat(c.trim().replace('−', '-')));
+    expect(shape.rows.some((r) => r.cells.length > 0 && r.cells.every(finite)), `${id}: a row of finite numbers in ${JSON.stringify(shape.rows.slice(0, 3))}`).toBe(true);
+
+    // A parameter the run read, set to another valid value: the table stays, marked stale.
+    const used = ((await box.getAttribute('data-used')) ?? '').split(' ').filter((k) => schema[k] && schema[k].type !== 'points');
+    expect(used.length, `${id}: the run read a parameter`).toBeGreaterThan(0);
+    const key = used[0];
+    const before = (await params(page))[key];
+    const spec = schema[key];
+    const other =
+      spec.type === 'checkbox' ? !before : spec.type === 'select' ? Object.keys(spec.options).find((o) => o !== before)! : spec.type === 'range' ? (before === spec.max ? spec.min : spec.max) : before;
+    await page.evaluate(([k, v]) => window.__lesson!.setParam(k as string, v), [key, other] as const);
+    await expect(box, `${id}: stale after ${key} changed`).toHaveAttribute('data-compute-state', 'stale');
+    await expect(box.locator('.compute-status')).toHaveText(/changed since: press/);
+    await expect(box.locator('caption .compute-stale-mark')).toHaveText(/out of date/);
+    await expect(table, `${id}: the old table stays`).toBeVisible();
+    await page.evaluate(([k, v]) => window.__lesson!.setParam(k as string, v), [key, before] as const);
+    await expect(box, `${id}: fresh again with ${key} put back`).toHaveAttribute('data-compute-state', 'done');
+  }
 }
 
 /** After printCheck answered the first question: the home page's card, the lesson again, then forgetting. */

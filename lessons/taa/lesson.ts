@@ -4,10 +4,10 @@
  * historyDecay) and src/core/sampling.ts (Halton); the small world and the
  * replay in model.ts; the GPU resolve in src/render/gpu/resolve.frag.glsl.
  */
-import { resolve } from '../../src/core/taa';
+import { resolve, TAA_MODES } from '../../src/core/taa';
 import { css, palette } from '../../src/render/theme';
 import { formatNumber } from '../../src/ui/format';
-import { defineLesson, type PlotDef } from '../../src/ui/lesson';
+import { defineLesson, type ComputeTable, type PlotDef } from '../../src/ui/lesson';
 import { simTimeParam } from '../../src/ui/param-builders';
 import type { ParamValues } from '../../src/ui/params';
 import {
@@ -21,12 +21,14 @@ import {
   MODE_OPTIONS,
   MOTION_OPTIONS,
   qualityAt,
+  referenceFrame,
   REPLAY,
   runReplay,
   startWeight,
   W,
   type ResolveParams,
 } from './model';
+import { emptyPsnrTable, fillPsnrCell, psnrCell, QUALITY_MOTIONS, type QualityParams } from './quality';
 import { createResolveScene } from './scene-resolve';
 
 // Velocity second: the generic suite's first alternative must differ from the resolved frame in every state.
@@ -100,6 +102,42 @@ const decayPlot: PlotDef<Params> = {
   },
 };
 
+const qualityState = (p: Readonly<Params>): QualityParams => ({ alpha: p.alpha, speed: p.speed, jitter: p.jitter, t: p.t });
+const qualitySummary = (q: QualityParams) =>
+  `α = ${formatNumber(q.alpha, 2)}, speed ${formatNumber(q.speed, 2)} px/frame, jitter ${q.jitter ? 'on' : 'off'}, t = ${formatNumber(q.t, 2)} s (frame ${frameAt(q.t)})`;
+
+/** The PSNR table, one reference or one cell per task, so the page keeps painting and taking input while it runs. */
+async function computeQuality(p: Readonly<Params>, progress: (done: number, of: number) => Promise<void>): Promise<ComputeTable> {
+  const q = qualityState(p);
+  const table = emptyPsnrTable();
+  const total = QUALITY_MOTIONS.length * (TAA_MODES.length + 1);
+  let done = 0;
+  for (const motion of QUALITY_MOTIONS) {
+    // The 64-sample reference first, in a task of its own (it is cached for the cells after it).
+    referenceFrame({ motion, speed: q.speed, jitter: q.jitter, t: q.t });
+    await progress(++done, total);
+    for (const mode of TAA_MODES) {
+      fillPsnrCell(table, motion, mode, psnrCell(q, motion, mode));
+      await progress(++done, total);
+    }
+  }
+  const dB = (v: number) => formatNumber(v, 2);
+  // Best per column by the digits shown, so values equal to two decimals are all marked.
+  const best = QUALITY_MOTIONS.map((m) => dB(Math.max(...table.rows.map((r) => r.db[m]))));
+  return {
+    caption: 'PSNR in dB of the frame at t against its 64-sample reference',
+    columns: ['History check', ...QUALITY_MOTIONS.map((m) => MOTION_OPTIONS[m])],
+    rows: table.rows.map((r) => ({
+      // No line break inside "γ = 1".
+      header: r.label.replace(/ = /g, '\u00a0=\u00a0'),
+      cells: QUALITY_MOTIONS.map((m, i) => ({ text: dB(r.db[m]), emphasis: dB(r.db[m]) === best[i] })),
+    })),
+    note:
+      `Reference: the same frame with 64 Halton samples per pixel. Computed for ${qualitySummary(q)}. ` +
+      'Higher is closer to the reference (6 dB more is half the RMS error); bold marks the best of each column.',
+  };
+}
+
 export default defineLesson({
   id: 'taa',
   params,
@@ -161,6 +199,11 @@ export default defineLesson({
       controls: [],
       stage: { antialias: false },
       scene: (ctx) => createResolveScene(ctx, 'reference'),
+      compute: {
+        label: 'Compute the PSNR table (5 modes × 3 motions)',
+        run: computeQuality,
+        summary: (p) => qualitySummary(qualityState(p)),
+      },
       readouts: (p) => {
         const q = qualityAt(world(p));
         return [

@@ -45,6 +45,41 @@ export interface ClockDef<K extends string> {
   loop?: boolean;
 }
 
+/** One cell of a computed table; `emphasis` marks it (e.g. the best value of its column). */
+export interface ComputeCell {
+  text: string;
+  emphasis?: boolean;
+}
+
+/** What a figure's computation gives back: a small table, shown under the figure's controls. */
+export interface ComputeTable {
+  caption: string;
+  /** Column headings; the first heads the column of row headers, so there is one more than each row's cells. */
+  columns: string[];
+  rows: { header: string; cells: (string | ComputeCell)[]; emphasis?: boolean }[];
+  /** A sentence under the table: what was measured against what, how to read it. */
+  note?: string;
+}
+
+/**
+ * A computation too heavy to run on every change (or on page load): a button
+ * runs it on the parameters of the moment and shows its table. It is not part
+ * of the state: nothing of it goes into the URL. The page records which
+ * parameters `run` read and marks the table stale when one of them changes.
+ */
+export interface ComputeDef<P> {
+  /** The button's text, e.g. "Compute the PSNR table". */
+  label: string;
+  /**
+   * Runs on a copy of the parameters taken when the button was pressed. A long
+   * run should call `progress(done, of)` now and then and await it: the page
+   * updates its progress bar and lets the browser paint and take input.
+   */
+  run(params: Readonly<P>, progress: (done: number, of: number) => Promise<void>): ComputeTable | Promise<ComputeTable>;
+  /** The parameters it used, said shortly ("α = 0.10, t = 2.50 s"); the default lists each parameter read with its label. */
+  summary?(params: Readonly<P>): string;
+}
+
 export interface FigureDef<P> {
   /** Accessible name of the canvas, also the embed iframe's title. */
   title: string;
@@ -66,6 +101,8 @@ export interface FigureDef<P> {
   activeRows?(params: Readonly<P>): Partial<Record<keyof P & string, readonly boolean[]>>;
   /** Live readouts shown beside the controls (e.g. "degrees of freedom: 2"). */
   readouts?(params: Readonly<P>): { label: string; value: string; emphasis?: boolean }[];
+  /** A button that computes a table on demand (see ComputeDef). */
+  compute?: ComputeDef<P>;
 }
 
 export interface LessonDef<S extends Schema> {

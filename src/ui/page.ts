@@ -5,6 +5,7 @@
  */
 import { Clock, clock as pageClock, flushRenders } from '../render/loop';
 import { SharedGL, Stage, stageStats, WebGL2Unavailable, type Scene, type Snapshot, type StageInfo, type StageInput } from '../render/stage';
+import { createCompute, type LiveCompute } from './compute';
 import { createControl, el, type Control } from './controls';
 import { embedFrameHeight, embedSnippet, embedValues, isEmbed, postHeightToParent } from './embed';
 import type { ClockDef, FigureDef, LessonDef } from './lesson';
@@ -41,6 +42,8 @@ interface MountedFigure<P> {
   scene: Scene<P> | null;
   plots: LivePlot<P>[];
   readouts: HTMLElement | null;
+  /** The figure's computation on demand (button, status, table), if it has one. */
+  compute: LiveCompute<P> | null;
   status: HTMLElement;
   /** Screen-reader only: what a keyboard edit on the canvas did (the one live region that speaks on edits). */
   announcer: HTMLElement;
@@ -213,6 +216,9 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     }
     panel.append(toolbar(def, id));
     side.append(panel);
+    // Under the controls, outside .controls: print hides the controls but shows a computed table.
+    const compute = def.compute ? createCompute(def.compute, schema, id, values, { start: pauseClocksForCompute }) : null;
+    if (compute) side.append(compute.element);
     let readouts: HTMLElement | null = null;
     if (def.readouts) {
       // Not a live region: it would chatter while the clock plays; keyboard edits are announced instead.
@@ -232,7 +238,7 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
       if (caption) side.append(caption);
       for (const src of root.querySelectorAll(':scope > .source-view')) side.append(src);
     }
-    figures.push({ id, def, root, stageHost, stage: null, scene: null, plots: [], readouts, status, announcer, hint, describer, binding, used, view, near: false, onScreen: false, mounting: null, generation: 0 });
+    figures.push({ id, def, root, stageHost, stage: null, scene: null, plots: [], readouts, compute, status, announcer, hint, describer, binding, used, view, near: false, onScreen: false, mounting: null, generation: 0 });
   }
 
   function transport(binding: ClockBinding, figureId: string): HTMLElement {
@@ -268,6 +274,18 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     speedWrap.append(el('label', { for: speedId }, 'Speed'), speed, speedOut);
     bar.append(play, step, rewind, speedWrap);
     return bar;
+  }
+
+  /**
+   * A computation measures one moment: the playing clocks pause while it runs;
+   * those whose parameter it did not read play on afterwards.
+   */
+  function pauseClocksForCompute(): (used: ReadonlySet<string>) => void {
+    const paused = [...bindings].filter((b) => b.clock.playing);
+    for (const b of paused) b.clock.pause();
+    return (used) => {
+      for (const b of paused) if (!used.has(b.param)) b.clock.play();
+    };
   }
 
   function toolbar(def: FigureDef<P>, id: string): HTMLElement {
@@ -403,6 +421,8 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
       if (name !== null && f.used.size > 0 && !f.used.has(name)) continue;
       updateFigure(f, changed, !onlyClock, readouts);
     }
+    // A computed table goes out of date when a parameter it read changes, whichever figure shows that parameter.
+    for (const f of figures) f.compute?.check(values);
     if (!onlyClock) showActiveRows();
   }
 
