@@ -76,7 +76,24 @@ export function discXAt(p: WorldParams, n: number): number {
   return p.motion === 'object' ? base + SWING * Math.sin((p.speed * n) / SWING) : base;
 }
 
-/** Colour of the world seen at screen point (sx, sy) of frame n (y down). */
+/**
+ * The world's shapes, in screen pixels (y down): the block repeats every
+ * `period` px of world x, the stripes every `period` px along x + slant·y.
+ * The GPU scene (src/render/gpu/taa-scene.ts) gets the same numbers.
+ */
+export const WORLD = {
+  width: W,
+  height: H,
+  disc: { radius: DISC_R, y: DISC_Y },
+  block: { period: 120, x0: 14, x1: 30, y0: 8, y1: 24 },
+  // Thin slanted stripes, narrower than two pixels: they shimmer when point-sampled.
+  stripes: { period: 7, width: 1.3, slant: 0.45 },
+  colours: COLOURS,
+} as const;
+const BLOCK = WORLD.block;
+const STRIPES = WORLD.stripes;
+
+/** Colour of the world seen at screen point (sx, sy) of frame n (y down); dx is the disc centre's x. */
 function colourAt(out: Float32Array, k: number, p: WorldParams, n: number, sx: number, sy: number, dx: number): void {
   let c = COLOURS.wall;
   const dxd = sx - dx;
@@ -84,18 +101,51 @@ function colourAt(out: Float32Array, k: number, p: WorldParams, n: number, sx: n
   if (dxd * dxd + dyd * dyd < DISC_R * DISC_R) c = COLOURS.disc;
   else {
     const X = sx + panAt(p, n);
-    const bx = X - 120 * Math.floor(X / 120);
-    if (bx >= 14 && bx < 30 && sy >= 8 && sy < 24) c = COLOURS.block;
+    const bx = X - BLOCK.period * Math.floor(X / BLOCK.period);
+    if (bx >= BLOCK.x0 && bx < BLOCK.x1 && sy >= BLOCK.y0 && sy < BLOCK.y1) c = COLOURS.block;
     else {
-      // Thin slanted stripes, narrower than two pixels: they shimmer when point-sampled.
-      const s = X + 0.45 * sy;
-      if (s - 7 * Math.floor(s / 7) < 1.3) c = COLOURS.stripe;
+      const s = X + STRIPES.slant * sy;
+      if (s - STRIPES.period * Math.floor(s / STRIPES.period) < STRIPES.width) c = COLOURS.stripe;
     }
   }
   out[k] = c[0];
   out[k + 1] = c[1];
   out[k + 2] = c[2];
   out[k + 3] = 1;
+}
+
+/** The colour (RGBA) of frame n's world at screen point (sx, sy), y down: one sample, for checks of a GPU frame. */
+export function colourAtPoint(out: Float32Array, p: WorldParams, n: number, sx: number, sy: number): Float32Array {
+  colourAt(out, 0, p, n, sx, sy, discXAt(p, n));
+  return out;
+}
+
+/** What the GPU scene needs for frame n: camera pan and disc x now and one frame before, jitter (core px, y down). */
+export interface FrameState {
+  pan: number;
+  discX: number;
+  previousPan: number;
+  previousDiscX: number;
+  jitterX: number;
+  jitterY: number;
+}
+
+export function createFrameState(): FrameState {
+  return { pan: 0, discX: 0, previousPan: 0, previousDiscX: 0, jitterX: 0, jitterY: 0 };
+}
+
+const stateJitter = new Float64Array(2);
+
+/** Fills `out` with frame n's state: the same positions and jitter renderFrame uses. */
+export function frameStateAt(out: FrameState, p: WorldParams, n: number): FrameState {
+  out.pan = panAt(p, n);
+  out.discX = discXAt(p, n);
+  out.previousPan = panAt(p, n - 1);
+  out.previousDiscX = discXAt(p, n - 1);
+  jitterAt(stateJitter, p, n);
+  out.jitterX = stateJitter[0];
+  out.jitterY = stateJitter[1];
+  return out;
 }
 
 const jit = new Float64Array(2);

@@ -1,21 +1,25 @@
 /**
- * The TAA picture: the replay's frames (model.ts, CPU) go through the GPU
- * resolve (src/render/gpu/resolve.frag.glsl) with a half-float history
- * ping-pong, and the result is shown texel for texel, magnified with nearest
- * filtering. The other views (current frame, reprojected history, velocity,
- * rejection mask) show the CPU copy. The picked pixel and its 3×3
+ * The TAA picture, made on the GPU: the replay's frames are drawn by the
+ * scene pass (src/render/gpu/taa-scene.ts: jittered colour, velocity from the
+ * current and previous matrices) and resolved there (resolve.frag.glsl) with
+ * a half-float history ping-pong, nothing uploaded; the result is shown texel
+ * for texel, magnified with nearest filtering. The current view shows the
+ * GPU colour target of the last frame; the others (reprojected history,
+ * velocity, rejection mask, reference) show the CPU copy (model.ts), which
+ * the e2e test checks the GPU against. The picked pixel and its 3×3
  * neighbourhood are outlined; a click picks a pixel (the x and y sliders do
  * it from the keyboard).
  */
 import { DataTexture, DoubleSide, GLSL3, Mesh, PlaneGeometry, RawShaderMaterial, Uniform, Vector2, Vector3, type Texture, type WebGLRenderer } from 'three';
 import { figureScene, whole } from '../../src/render/figure';
-import { targetSupport } from '../../src/render/gpu';
+import { targetSupport, type TargetPrecision } from '../../src/render/gpu';
+import { TaaScenePass } from '../../src/render/gpu/taa-scene';
 import { flipRows, floatDataTexture, ResolveChain } from '../../src/render/gpu/taa-lesson';
 import type { SceneContext } from '../../src/render/stage';
 import { palette } from '../../src/render/theme';
 import { View2D } from '../../src/render/view';
 import { world, type Params } from './lesson';
-import { H, MODE_OPTIONS, referenceFrame, reprojectedHistory, runReplay, W, type ResolveParams } from './model';
+import { createFrameState, H, MODE_OPTIONS, referenceFrame, reprojectedHistory, runReplay, W, WORLD, frameStateAt, type ResolveParams } from './model';
 
 const vertexShader = `precision highp float;
 uniform mat4 modelViewMatrix;
@@ -73,6 +77,8 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'r
     const renderer = kit.stage.renderer;
     const support = targetSupport(renderer, 'half');
     const chain = kit.own(new ResolveChain(W, H, support.precision));
+    const scenePass = kit.own(new TaaScenePass(renderer, WORLD));
+    const state = createFrameState();
     const shown = new Float32Array(4 * W * H);
     const image = new Float32Array(4 * W * H);
     const cpuTexture: DataTexture = kit.own(floatDataTexture(shown, W, H, 4));
@@ -90,27 +96,52 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'r
     const mesh = new Mesh(geometry, material);
     mesh.position.set(W / 2, H / 2, 0);
     view.scene.add(mesh);
-    let lastKey = '';
+    // What the GPU targets hold: the resolve of a replay (its key), and the colour of which frame.
+    let resolvedKey = '';
+    let colourKey = '';
     let gpuFor: ResolveParams | null = null;
     // Render targets lose their contents with the context: replay again after a restore.
     kit.stage.listen(renderer.domElement, 'webglcontextrestored', () => {
-      lastKey = '';
+      resolvedKey = colourKey = '';
     });
-    let showsGpu = false;
-    view.before = () => {
-      // Only the resolved view needs the GPU replay; it runs when that view is shown.
-      if (!gpuFor || !showsGpu) return;
+    let gpuView: 'resolved' | 'current' | null = null;
+    /** Draws frame n with the scene pass; returns the velocity texture the resolve reads. */
+    function drawFrame(p: ResolveParams, n: number, first: number): Texture {
+      scenePass.setFrame(frameStateAt(state, p, n));
+      scenePass.render(renderer);
+      if (scenePass.velocity) return scenePass.velocity.texture;
+      // No float target for the velocity: upload the CPU copy of the same buffer.
+      flipRows(chain.velocity, runReplay(p).velocities[n - first], W, H, 2, true);
+      return chain.uploadVelocity();
+    }
+    const replay = () => {
+      // Only the resolved and current views need the GPU; it runs when one of them is shown.
+      if (!gpuFor || !gpuView) return;
       const r = runReplay(gpuFor);
-      if (r.key === lastKey) return;
-      // Replay the same frames through the GPU resolve: the first is taken whole.
+      const frameKey = `${gpuFor.motion}|${gpuFor.speed}|${gpuFor.jitter}|${r.last}`;
+      if (gpuView === 'current') {
+        if (colourKey === frameKey) return;
+        drawFrame(gpuFor, r.last, r.first);
+        colourKey = frameKey;
+        return;
+      }
+      if (r.key === resolvedKey) return;
+      // Replay the same frames on the GPU: draw each, resolve it; the first is taken whole.
       chain.reset();
       for (let k = r.first; k <= r.last; k++) {
-        flipRows(chain.current, r.currents[k - r.first], W, H, 4);
-        flipRows(chain.velocity, r.velocities[k - r.first], W, H, 2, true);
-        chain.frame(renderer, gpuFor.alpha, gpuFor.mode, 1);
+        const velocity = drawFrame(gpuFor, k, r.first);
+        chain.resolveTextures(renderer, scenePass.colour.texture, velocity, gpuFor.alpha, gpuFor.mode, 1);
       }
-      lastKey = r.key;
+      resolvedKey = r.key;
+      colourKey = frameKey;
     };
+    view.before = () => {
+      replay();
+      // The ping-pong swaps as it replays: point at the latest history only now.
+      if (gpuView === 'resolved') uniforms.image.value = chain.history.previous.texture;
+    };
+    const resolvedNote = `resolved (GPU, ${PRECISION_NAME[support.precision]} history${support.fallback ? ': this browser renders to no float targets' : ''})`;
+    const viewNote = (v: string) => (v === 'resolved' ? resolvedNote : (VIEW_NOTE[v] ?? ''));
 
     const canvas = kit.stage.canvas;
     const at = [0, 0];
@@ -167,10 +198,11 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'r
         cur = { px: params.px, py: params.py };
         const i = r.last - r.first;
         const v = show === 'reference' ? 'reference' : params.view;
-        showsGpu = v === 'resolved';
+        gpuView = v === 'resolved' || v === 'current' ? v : null;
         if (v === 'reference') showCpu(referenceFrame(p));
-        else if (v === 'resolved') uniforms.image.value = chain.history.previous.texture;
-        else if (v === 'current') showCpu(r.currents[i]);
+        // The ping-pong swaps while it replays, so view.before() picks the target.
+        else if (v === 'resolved') uniforms.image.value = null;
+        else if (v === 'current') uniforms.image.value = scenePass.colour.texture;
         else if (v === 'history') showCpu(reprojectedHistory(p));
         else if (v === 'velocity') {
           const vel = r.velocities[i];
@@ -195,15 +227,15 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'r
           showCpu(image);
         }
         uniforms.pick.value.set(params.px, H - 1 - params.py);
-        kit.labels.heading(view, v === 'reference' ? 'Reference' : MODE_OPTIONS[p.mode], `frame ${r.last} · ${VIEW_NOTE[v] ?? ''}`);
+        kit.labels.heading(view, v === 'reference' ? 'Reference' : MODE_OPTIONS[p.mode], `frame ${r.last} · ${viewNote(v)}`);
       },
     };
   });
 }
 
+const PRECISION_NAME: Record<TargetPrecision, string> = { float: '32-bit float', half: 'half-float', byte: '8-bit' };
 const VIEW_NOTE: Record<string, string> = {
-  resolved: 'resolved (GPU, half-float history)',
-  current: 'current frame, one jittered sample per pixel',
+  current: 'current frame (GPU), one jittered sample per pixel',
   history: 'history reprojected, before the check',
   velocity: 'velocity: blue moving right, red left',
   mask: 'grey kept · orange moved · purple no history',

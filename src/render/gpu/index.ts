@@ -4,4 +4,5 @@ export { FullscreenPass } from './pass';
 export { FloatReadback } from './readback';
 export { CameraJitter } from './jitter';
 export { PingPong, TaaChain, createTaaResolvePass, type TaaChainOptions, type TaaUniforms } from './chain';
+export { TaaScenePass, type TaaFrameState, type TaaWorld } from './taa-scene';
 export { VelocityBlur, createVelocityBlurPass, type VelocityBlurUniforms } from './velocity-blur';

@@ -1,7 +1,8 @@
 /**
  * The TAA lesson's GPU resolve (resolve.frag.glsl, CPU reference resolve() in
  * src/core/taa.ts) and the pieces around it: float textures for a frame and
- * its velocity made on the CPU, a half-float history ping-pong, and the flip
+ * its velocity made on the CPU (or a GPU scene pass's targets, taa-scene.ts),
+ * a half-float history ping-pong, and the flip
  * between the core's image order (row 0 at the top, y down) and GL's (row 0
  * at the bottom, y up). No allocation per frame.
  */
@@ -82,10 +83,13 @@ export function flipRows(out: Float32Array, src: ArrayLike<number>, width: numbe
 }
 
 /**
- * Runs frames through the resolve: each `frame()` uploads a current image and
- * its velocity (GL order), resolves against the history into the other
- * history target and swaps. The first frame after `reset()` has no history
- * and is taken whole (alpha 1, zero velocity).
+ * Runs frames through the resolve into a history ping-pong. Two ways in:
+ * `resolveTextures()` takes a current frame and a velocity already on the GPU
+ * (a scene pass's targets, GL order: no upload); `frame()` uploads
+ * `current` and `velocity` written on the CPU (GL order) and resolves those.
+ * Either way it resolves against the history into the other history target
+ * and swaps. The first frame after `reset()` has no history and is taken
+ * whole (alpha 1, no check).
  */
 export class ResolveChain {
   readonly width: number;
@@ -112,13 +116,32 @@ export class ResolveChain {
     this.frames = 0;
   }
 
-  /** Resolves `current` and `velocity` (already written, GL order); returns the new history. */
-  frame(renderer: WebGLRenderer, alpha: number, mode: TaaMode, gamma: number): WebGLRenderTarget {
+  /** The texture of `current`, marked for upload (call after writing the array). */
+  uploadCurrent(): Texture {
     this.currentTexture.needsUpdate = true;
+    return this.currentTexture;
+  }
+
+  /** The texture of `velocity`, marked for upload (call after writing the array). */
+  uploadVelocity(): Texture {
     this.velocityTexture.needsUpdate = true;
+    return this.velocityTexture;
+  }
+
+  /** Resolves `current` and `velocity` (already written, GL order) after uploading them; returns the new history. */
+  frame(renderer: WebGLRenderer, alpha: number, mode: TaaMode, gamma: number): WebGLRenderTarget {
+    return this.resolveTextures(renderer, this.uploadCurrent(), this.uploadVelocity(), alpha, mode, gamma);
+  }
+
+  /**
+   * Resolves textures already on the GPU, width × height, GL order: `current`
+   * RGBA, `velocity` with (dx, dy) in its first two channels. Returns the new
+   * history. They must not be a history target of this chain.
+   */
+  resolveTextures(renderer: WebGLRenderer, current: Texture, velocity: Texture, alpha: number, mode: TaaMode, gamma: number): WebGLRenderTarget {
     const u = this.pass.uniforms;
-    u.currentFrame.value = this.currentTexture;
-    u.velocity.value = this.velocityTexture;
+    u.currentFrame.value = current;
+    u.velocity.value = velocity;
     u.history.value = this.history.previous.texture;
     u.alpha.value = this.frames === 0 ? 1 : alpha;
     u.mode.value = this.frames === 0 ? 0 : RESOLVE_MODE_INDEX[mode];
