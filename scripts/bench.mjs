@@ -7,15 +7,20 @@
  *      frame time at 960×540 while it plays (or while its first slider is
  *      dragged, one value a frame), and the gzipped size of the
  *      JavaScript the page loads (targets: ≤ 33 ms, ≤ 200 KB); and GPU LBS
- *      against GPU DQS skinning on the same figure (aim: DQS ≤ 1.1× LBS)
+ *      against GPU DQS skinning on the same figure (aim: DQS ≤ 1.1× LBS); and
+ *      issue 11's TAA passes (scripts/bench-taa.mjs): the resolve against a
+ *      copy pass, three.js's TAARenderPass on the lesson's still world
  *
- * `npm run bench -- core` or `-- pages` runs one part.
+ * `npm run bench -- core` or `-- pages` runs one part; `-- taa` runs only
+ * issue 11's benches (bench/taa.bench.ts, then the TAA pages), `-- taa-pages`
+ * only the pages.
  */
 import { spawnSync } from 'node:child_process';
 import { readdirSync, existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
+import { benchTaaPages } from './bench-taa.mjs';
 import { CHROMIUM_ARGS, findChromium } from './find-chromium.mjs';
 import { serve } from './serve.mjs';
 
@@ -31,6 +36,13 @@ if (!only || only === 'core') {
   const r = spawnSync('npx', ['vitest', 'run', '-c', 'bench/vitest.config.ts', '--reporter=dot'], { stdio: 'inherit' });
   if (r.status !== 0) console.log(`(core benchmarks exited with ${r.status})`);
 }
+
+if (only === 'taa') {
+  console.log('## Issue 11: TAA and motion blur on the CPU (bench/taa.bench.ts)');
+  const r = spawnSync('npx', ['vitest', 'run', '-c', 'bench/vitest.config.ts', '--reporter=dot', 'bench/taa.bench.ts'], { stdio: 'inherit' });
+  if (r.status !== 0) console.log(`(TAA core benchmarks exited with ${r.status})`);
+}
+if (only === 'taa' || only === 'taa-pages') await benchTaaPages(root);
 
 if (!only || only === 'pages') {
   const lessons = readdirSync(join(root, 'lessons')).filter((s) => existsSync(join(root, 'lessons', s, 'lesson.md'))).sort();
@@ -172,4 +184,6 @@ if (!only || only === 'pages') {
       `| ${r.slug} | ${r.size} | ${r.mode} | ${r.renders} of ${r.frames} | ${r.frameMs.toFixed(1)} | ${r.frameMs <= FRAME_TARGET_MS ? 'yes' : 'NO'} | ${r.renderMs.toFixed(2)} | ${r.calls} | ${r.triangles} | ${r.gzKB.toFixed(1)} (raw ${r.rawKB.toFixed(0)}) | ${r.gzKB <= JS_TARGET_KB ? 'yes' : 'NO'} |`,
     );
   }
+  // Issue 11's TAA passes, on a kit page built on its own (the lesson pages above are measured on the published build).
+  await benchTaaPages(root);
 }
