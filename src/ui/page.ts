@@ -399,7 +399,7 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
 
   const isClockParam = (name: string) => figures.some((f) => f.binding?.param === name) || lessonBinding?.param === name;
 
-  /** While the clock plays, readouts (DOM text) refresh at most this often. */
+  /** While a clock plays, readouts (DOM text) refresh at most this often (on pause they catch up). */
   const READOUT_INTERVAL_MS = 100;
   let lastReadouts = 0;
 
@@ -413,7 +413,9 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
   /** Brings the figures that use `name` up to date (all figures when name is null). */
   function refresh(name: string | null, onlyClock: boolean) {
     const now = performance.now();
-    const readouts = !onlyClock || now - lastReadouts >= READOUT_INTERVAL_MS;
+    // Throttled only while a clock plays: a time the reader sets by hand shows its readouts at once.
+    const playing = Boolean(lessonBinding?.clock.playing) || figures.some((f) => f.binding?.clock.playing);
+    const readouts = !onlyClock || !playing || now - lastReadouts >= READOUT_INTERVAL_MS;
     if (readouts) lastReadouts = now;
     const changed = name === null ? null : changedSet(name);
     for (const f of figures) {
