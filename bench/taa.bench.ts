@@ -106,9 +106,8 @@ function timeFrames(name: string, frame: () => void, minMs = 150): BenchResult {
 test('TAA: CPU resolve of one 96 × 64 frame per mode against a plain copy (prints only)', () => {
   // Real inputs: the last frame of the lesson's default replay (the disc swinging) and its history.
   const r = runReplay({ ...TAA_DEFAULTS, motion: 'object', mode: 'ycocg-clip' });
-  const i = r.last - r.first;
-  const current = Float32Array.from(r.currents[i]);
-  const velocity = Float32Array.from(r.velocities[i]);
+  const current = Float32Array.from(r.current);
+  const velocity = Float32Array.from(r.velocity);
   const history = Float64Array.from(r.previous);
   const out = new Float64Array(4 * W * H);
   const n = 4 * W * H;

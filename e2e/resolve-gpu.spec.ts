@@ -148,9 +148,15 @@ const COLOUR_TOL = 1e-3;
  * The GPU resolve of the GPU's own frames against the core resolve of the
  * same frames: float history TOL32 (as above); half history: each frame
  * rounds the history (values in [0, 1]) by at most 2⁻¹², and the blend keeps
- * (1 − α) of the error so far, so the error stays below 2⁻¹²/α.
+ * (1 − α) of the error so far, so the error stays below 2⁻¹²/α where the
+ * check never enlarges a difference ('none', the clamps: both 1-Lipschitz per
+ * channel). A clip is not: it moves the history along the line to the box
+ * centre, and in a box thin in one channel a small change across the wide
+ * channels changes that line's scale, so it gets twice the bound (measured
+ * 1.2× over 44 frames of the swinging disc).
  */
-const sameTolerance = (history: 'float' | 'half', alpha: number) => (history === 'float' ? TOL32 : 2 ** -12 / alpha + TOL32);
+const sameTolerance = (history: 'float' | 'half', alpha: number, mode: TaaMode) =>
+  history === 'float' ? TOL32 : (mode === 'ycocg-clip' || mode === 'variance-clip' ? 2 : 1) * 2 ** -12 / alpha + TOL32;
 /**
  * Mean abs error of the whole pipeline against runReplay: everything but the
  * edge ties (under 1 % of the pixels a frame, each off by up to a colour's
@@ -266,10 +272,13 @@ test('TAA lesson scene on the GPU: jittered colour and matrix velocity against r
       let hist = same;
       let out = other;
       let ties = 0;
+      const cpuColour = new Float32Array(4 * FW * FH);
+      const cpuVelocity = new Float32Array(2 * FW * FH);
       for (let k = 0; k < run.frames.length; k++) {
         const colour = floats(run.frames[k].colour);
         const velocity = floats(run.frames[k].velocity);
-        for (let i = 0; i < colour.length; i += 4) if (!sameColour(colour, i, r.currents[k], i)) ties++;
+        renderFrame(cpuColour, cpuVelocity, c.p, r.first + k);
+        for (let i = 0; i < colour.length; i += 4) if (!sameColour(colour, i, cpuColour, i)) ties++;
         if (k === 0) {
           out.set(colour);
         } else {
@@ -289,7 +298,7 @@ test('TAA lesson scene on the GPU: jittered colour and matrix velocity against r
           `against runReplay mean ${vsReplay.mean.toExponential(2)}, max ${vsReplay.max.toExponential(2)}, ${vsReplay.over} channel values off by > 1e-2 ` +
           `(the frames alone, resolved on the CPU: ${inputs.over}; ${ties} edge-tie pixels over the ${run.frames.length} frames)`,
       );
-      expect(vsSame.max, `${name}: the GPU resolve of its own frames`).toBeLessThan(sameTolerance(c.history, c.p.alpha));
+      expect(vsSame.max, `${name}: the GPU resolve of its own frames`).toBeLessThan(sameTolerance(c.history, c.p.alpha, c.p.mode));
       // So every value off by more than 1e-2 from runReplay is off because its frames' edge ties are.
       expect(vsReplay.mean, `${name}: mean abs error against runReplay`).toBeLessThan(MEAN_TOL);
       expect(ties, `${name}: edge-tie pixels`).toBeLessThan(0.01 * FW * FH * run.frames.length);

@@ -15,12 +15,21 @@ test.describe('lesson taa', () => {
     await test.step('no rejection keeps every history; a clip moves some and redraws the picture', async () => {
       await openLesson(page, `${URL}?mode=none&t=2.5&motion=object&speed=2`, { reveal: false });
       expect(await readout(page, 'resolve', 'pixels whose history was moved')).toBe('0');
-      expect(await readout(page, 'resolve', 'frame n')).toBe('75 (replayed from 44)');
+      expect(await readout(page, 'resolve', 'frame n')).toBe('75 (replayed from 32)');
       expect(num(await readout(page, 'resolve', 'effective frames'))).toBeCloseTo(19, 5);
       const ghost = (await hashes(page, ['resolve'])).resolve;
       await setParams(page, { mode: 'ycocg-clip' });
       expect(Number(await readout(page, 'resolve', 'pixels whose history was moved'))).toBeGreaterThan(20);
       expect((await hashes(page, ['resolve'])).resolve).not.toBe(ghost);
+    });
+
+    await test.step('time moved forward extends the GPU run: the same pixels as the frame opened fresh', async () => {
+      await setParams(page, { mode: 'ycocg-clip', t: 2.4 });
+      expect(await readout(page, 'resolve', 'frame n')).toBe('72 (replayed from 32)');
+      await setParams(page, { t: 2.5 });
+      const extended = (await hashes(page, ['resolve'])).resolve;
+      await openLesson(page, `${URL}?mode=ycocg-clip&t=2.5&motion=object&speed=2`, { reveal: false });
+      expect((await hashes(page, ['resolve'])).resolve).toBe(extended);
     });
 
     await test.step('a pan of 2 px per frame: the two right-hand columns have no history (2 × 64 pixels)', async () => {
@@ -79,11 +88,13 @@ test.describe('lesson taa', () => {
 
     await test.step('a link restores the state, readouts and pixels', async () => {
       await setParams(page, { mode: 'variance-clip', t: 3, px: 20, py: 30, view: 'mask' });
+      // The URL follows the state after a short delay.
+      await expect.poll(() => page.evaluate(() => location.search)).toContain('t=3');
       const search = await page.evaluate(() => location.search);
       const before = await hashes(page, ['resolve']);
       const text = await readout(page, 'inspector', 'resolved RGB');
       await openLesson(page, `${URL}${search}`, { reveal: false });
-      expect(await readout(page, 'resolve', 'frame n')).toBe('90 (replayed from 59)');
+      expect(await readout(page, 'resolve', 'frame n')).toBe('90 (replayed from 32)');
       expect(await readout(page, 'inspector', 'resolved RGB')).toBe(text);
       expect((await hashes(page, ['resolve'])).resolve).toBe(before.resolve);
     });

@@ -2,7 +2,8 @@
  * Temporal anti-aliasing: the schema and the wiring of the figures. The math
  * is in src/core/taa.ts (resolve, inspectPixel, psnr, effectiveFrames,
  * historyDecay) and src/core/sampling.ts (Halton); the small world and the
- * replay in model.ts; the GPU resolve in src/render/gpu/resolve.frag.glsl.
+ * replay in model.ts; on the GPU, the frames and their velocity in
+ * src/render/gpu/taa-scene.ts and the resolve in src/render/gpu/resolve.frag.glsl.
  */
 import { resolve, TAA_MODES } from '../../src/core/taa';
 import { css, palette } from '../../src/render/theme';
@@ -145,7 +146,7 @@ export default defineLesson({
     resolve: {
       title: 'Temporal anti-aliasing of a small moving scene',
       description:
-        'A 96 by 64 pixel scene, magnified with each pixel a square: a striped wall with a green block and an orange disc. Each frame takes one sample per pixel at a jittered position; the resolve blends it with the history reprojected along the velocity buffer, after checking the history against the 3 by 3 neighbourhood of the current frame. Under no rejection the disc leaves a trail; a clamp or clip removes it. Other views show the current frame, the reprojected history, the velocity buffer and where the history was rejected.',
+        'A 96 by 64 pixel scene, magnified with each pixel a square: a striped wall with a green block and an orange disc. Each frame is drawn on the GPU with one sample per pixel at a jittered position, and a velocity pass gives each pixel its motion since the previous frame; the resolve blends it with the history reprojected along the velocity buffer, after checking the history against the 3 by 3 neighbourhood of the current frame. Under no rejection the disc leaves a trail; a clamp or clip removes it. Other views show the current frame, the reprojected history, the velocity buffer and where the history was rejected.',
       controls: ['t', 'mode', 'alpha', 'motion', 'speed', 'jitter', 'view'],
       clock: { param: 't', duration: DURATION },
       stage: { antialias: false },

@@ -4,19 +4,19 @@
  * disc (it swings left and right when the object moves), each pixel point-
  * sampled once at its centre plus the frame's Halton (2, 3) jitter, with the
  * velocity buffer taken at the unjittered centre. The resolve replays a
- * bounded run of frames ending at the frame of time t, so every picture is a
+ * bounded run of frames ending at the frame of time t (replayStart), so every picture is a
  * function of the parameters and t (see docs/architecture.md, "Figures whose
  * state evolves in time"); the GPU figure replays the same frames.
  */
 import { halton } from '../../src/core/sampling';
 import { stepsAt } from '../../src/core/simulation';
 import { createTaaPixel, effectiveFrames, historyDecay, inspectPixel, psnr, reproject, resolve, type TaaMode, type TaaPixel } from '../../src/core/taa';
-import { palette } from '../../src/render/theme';
+import { lightPalette } from '../../src/render/theme';
 
 export const W = 96;
 export const H = 64;
 export const FPS = 30;
-/** Frames replayed to make one picture: the one at t and the 31 before it. */
+/** Frames in a replay block: a picture replays from the start of the block before its own (see replayStart). */
 export const REPLAY = 32;
 /** Halton positions before the jitter repeats. */
 export const JITTER_POSITIONS = 8;
@@ -49,15 +49,18 @@ export interface ResolveParams extends WorldParams {
   t: number;
 }
 
-/** Scene colours as RGB in [0, 1] (display values) from the theme. */
+/**
+ * Scene colours as RGB in [0, 1] (display values): the light theme's, in dark
+ * mode too, so every reader's picture and PSNR are the ones the lesson quotes.
+ */
 function rgb(hex: number): [number, number, number] {
   return [((hex >> 16) & 255) / 255, ((hex >> 8) & 255) / 255, (hex & 255) / 255];
 }
 export const COLOURS = {
-  wall: rgb(palette.background),
-  stripe: rgb(palette.blue),
-  block: rgb(palette.green),
-  disc: rgb(palette.vermillion),
+  wall: rgb(lightPalette.background),
+  stripe: rgb(lightPalette.blue),
+  block: rgb(lightPalette.green),
+  disc: rgb(lightPalette.vermillion),
 };
 
 /** The frame number of time t (seconds), clamped to the clip. */
@@ -203,12 +206,15 @@ const refScratch = new Float32Array(4);
 
 /** The replayed frames (preallocated once) and what the resolve made of them. */
 export interface Replay {
+  /** The parameters and frame this record holds; `run` the same without the frame. */
   key: string;
+  run: string;
   /** First and last frame numbers of the run. */
   first: number;
   last: number;
-  currents: Float32Array[];
-  velocities: Float32Array[];
+  /** The last frame as rendered, and its velocity buffer. */
+  current: Float32Array;
+  velocity: Float32Array;
   /** The history before the last frame (after last − 1; the first frame itself when first = last). */
   previous: Float64Array;
   /** The last frame resolved. */
@@ -219,51 +225,58 @@ export interface Replay {
 
 const replay: Replay = {
   key: '',
+  run: '',
   first: 0,
   last: 0,
-  currents: Array.from({ length: REPLAY }, () => new Float32Array(4 * W * H)),
-  velocities: Array.from({ length: REPLAY }, () => new Float32Array(2 * W * H)),
+  current: new Float32Array(4 * W * H),
+  velocity: new Float32Array(2 * W * H),
   previous: new Float64Array(4 * W * H),
   resolved: new Float64Array(4 * W * H),
   mask: new Uint8Array(W * H),
 };
-const other = new Float64Array(4 * W * H);
 
-/** The first frame of the replay that ends at frame n. */
+/**
+ * The first frame of the replay that ends at frame n: the start of the block
+ * of REPLAY frames before n's own block, so 33 to 64 frames are replayed
+ * from frame 32 on (every frame from 0 before frame 64). Within a block the start stays put,
+ * and playing forward adds one frame to the run instead of replaying them all.
+ */
 export function replayStart(n: number): number {
-  return Math.max(0, n - (REPLAY - 1));
+  return Math.max(0, REPLAY * (Math.floor(n / REPLAY) - 1));
 }
 
 /**
  * Renders and resolves frames replayStart(n) … n on the CPU (core resolve).
  * The first frame of the run has no history and is taken whole. The result
- * is shared and reused while the parameters stay the same.
+ * is shared: the same parameters return it as it is, and a later frame of
+ * the same run extends it (the same frames resolved in the same order, so
+ * the same numbers as a fresh run).
  */
 export function runReplay(p: ResolveParams): Replay {
   const n = frameAt(p.t);
-  const key = `${p.motion}|${p.speed}|${p.jitter}|${p.mode}|${p.alpha}|${n}`;
+  const run = `${p.motion}|${p.speed}|${p.jitter}|${p.mode}|${p.alpha}`;
+  const key = `${run}|${n}`;
   if (replay.key === key) return replay;
   const first = replayStart(n);
-  replay.first = first;
+  let from = replay.last + 1;
+  if (!(replay.run === run && replay.first === first && replay.last < n)) {
+    renderFrame(replay.current, replay.velocity, p, first);
+    replay.previous.set(replay.current);
+    replay.resolved.set(replay.current);
+    replay.mask.fill(2);
+    replay.first = replay.last = first;
+    from = first + 1;
+  }
+  for (let k = from; k <= n; k++) {
+    renderFrame(replay.current, replay.velocity, p, k);
+    // The last result becomes the history of frame k.
+    const h = replay.previous;
+    replay.previous = replay.resolved;
+    replay.resolved = h;
+    resolve(replay.resolved, replay.current, replay.previous, replay.velocity, W, H, p.alpha, p.mode, 1, k === n ? replay.mask : undefined);
+  }
   replay.last = n;
-  for (let k = first; k <= n; k++) renderFrame(replay.currents[k - first], replay.velocities[k - first], p, k);
-  let hist: Float64Array = replay.previous;
-  let out: Float64Array = other;
-  hist.set(replay.currents[0]);
-  replay.mask.fill(2);
-  if (n === first) replay.resolved.set(replay.currents[0]);
-  for (let k = first + 1; k <= n; k++) {
-    resolve(out, replay.currents[k - first], hist, replay.velocities[k - first], W, H, p.alpha, p.mode, 1, k === n ? replay.mask : undefined);
-    if (k === n) break;
-    const s = hist;
-    hist = out;
-    out = s;
-  }
-  if (n > first) {
-    // Keep the last two where the record expects them, whatever the parity.
-    replay.resolved.set(out);
-    if (hist !== replay.previous) replay.previous.set(hist);
-  }
+  replay.run = run;
   replay.key = key;
   return replay;
 }
@@ -277,7 +290,7 @@ export function inspect(p: ResolveParams, x: number, y: number): TaaPixel {
   const i = r.last - r.first;
   const xi = Math.min(W - 1, Math.max(0, Math.round(x)));
   const yi = Math.min(H - 1, Math.max(0, Math.round(y)));
-  inspectPixel(inspected, r.currents[i], r.previous, r.velocities[i], W, H, xi, yi, i === 0 ? 1 : p.alpha, p.mode);
+  inspectPixel(inspected, r.current, r.previous, r.velocity, W, H, xi, yi, i === 0 ? 1 : p.alpha, p.mode);
   if (i === 0) inspected.inside = false;
   return inspected;
 }
@@ -285,8 +298,7 @@ export function inspect(p: ResolveParams, x: number, y: number): TaaPixel {
 /** The reprojected history of the last frame (what the resolve reads before the mode), into a shared array. */
 export function reprojectedHistory(p: ResolveParams): Float64Array {
   const r = runReplay(p);
-  const i = r.last - r.first;
-  return reproject(reprojected, r.previous, r.velocities[i], W, H, r.currents[i]);
+  return reproject(reprojected, r.previous, r.velocity, W, H, r.current);
 }
 
 export { effectiveFrames, historyDecay };
@@ -316,5 +328,5 @@ export function referenceFrame(p: WorldParams & { t: number }): Float32Array {
 export function qualityAt(p: ResolveParams): { resolved: number; raw: number } {
   const r = runReplay(p);
   const ref = referenceFrame(p);
-  return { resolved: psnr(r.resolved, ref, W, H), raw: psnr(r.currents[r.last - r.first], ref, W, H) };
+  return { resolved: psnr(r.resolved, ref, W, H), raw: psnr(r.current, ref, W, H) };
 }

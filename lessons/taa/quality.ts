@@ -49,7 +49,7 @@ export function psnrCell(p: QualityParams, motion: Motion, mode: TaaMode): { res
   // The replay and the reference live in shared arrays: both are read before the next call replaces them.
   const r = runReplay({ ...world, mode, alpha: p.alpha });
   const ref = referenceFrame(world);
-  return { resolved: psnr(r.resolved, ref, W, H), raw: psnr(r.currents[r.last - r.first], ref, W, H) };
+  return { resolved: psnr(r.resolved, ref, W, H), raw: psnr(r.current, ref, W, H) };
 }
 
 /** An empty table (NaN everywhere) with its rows in order: the modes of TAA_MODES, then 'raw'. */

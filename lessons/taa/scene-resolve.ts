@@ -19,7 +19,7 @@ import type { SceneContext } from '../../src/render/stage';
 import { palette } from '../../src/render/theme';
 import { View2D } from '../../src/render/view';
 import { world, type Params } from './lesson';
-import { createFrameState, H, MODE_OPTIONS, referenceFrame, reprojectedHistory, runReplay, W, WORLD, frameStateAt, type ResolveParams } from './model';
+import { createFrameState, H, MODE_OPTIONS, referenceFrame, renderFrame, reprojectedHistory, runReplay, W, WORLD, frameStateAt, type ResolveParams } from './model';
 
 const vertexShader = `precision highp float;
 uniform mat4 modelViewMatrix;
@@ -96,22 +96,27 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'r
     const mesh = new Mesh(geometry, material);
     mesh.position.set(W / 2, H / 2, 0);
     view.scene.add(mesh);
-    // What the GPU targets hold: the resolve of a replay (its key), and the colour of which frame.
-    let resolvedKey = '';
+    // What the GPU targets hold: the history of which run (and up to which frame), and the colour of which frame.
+    let gpuRun = '';
+    let gpuFirst = -1;
+    let gpuLast = -1;
     let colourKey = '';
     let gpuFor: ResolveParams | null = null;
     // Render targets lose their contents with the context: replay again after a restore.
     kit.stage.listen(renderer.domElement, 'webglcontextrestored', () => {
-      resolvedKey = colourKey = '';
+      gpuRun = colourKey = '';
     });
     let gpuView: 'resolved' | 'current' | null = null;
+    const cpuColour = new Float32Array(4 * W * H);
+    const cpuVelocity = new Float32Array(2 * W * H);
     /** Draws frame n with the scene pass; returns the velocity texture the resolve reads. */
-    function drawFrame(p: ResolveParams, n: number, first: number): Texture {
+    function drawFrame(p: ResolveParams, n: number): Texture {
       scenePass.setFrame(frameStateAt(state, p, n));
       scenePass.render(renderer);
       if (scenePass.velocity) return scenePass.velocity.texture;
       // No float target for the velocity: upload the CPU copy of the same buffer.
-      flipRows(chain.velocity, runReplay(p).velocities[n - first], W, H, 2, true);
+      renderFrame(cpuColour, cpuVelocity, p, n);
+      flipRows(chain.velocity, cpuVelocity, W, H, 2, true);
       return chain.uploadVelocity();
     }
     const replay = () => {
@@ -121,18 +126,25 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'r
       const frameKey = `${gpuFor.motion}|${gpuFor.speed}|${gpuFor.jitter}|${r.last}`;
       if (gpuView === 'current') {
         if (colourKey === frameKey) return;
-        drawFrame(gpuFor, r.last, r.first);
+        drawFrame(gpuFor, r.last);
         colourKey = frameKey;
         return;
       }
-      if (r.key === resolvedKey) return;
-      // Replay the same frames on the GPU: draw each, resolve it; the first is taken whole.
-      chain.reset();
-      for (let k = r.first; k <= r.last; k++) {
-        const velocity = drawFrame(gpuFor, k, r.first);
+      if (r.run === gpuRun && r.first === gpuFirst && r.last === gpuLast) return;
+      // The same frames as the CPU replay: extend the run when only later frames are new, else start
+      // again at its first frame (taken whole); draw each, resolve it.
+      let from = gpuLast + 1;
+      if (!(r.run === gpuRun && r.first === gpuFirst && gpuLast < r.last)) {
+        chain.reset();
+        from = r.first;
+      }
+      for (let k = from; k <= r.last; k++) {
+        const velocity = drawFrame(gpuFor, k);
         chain.resolveTextures(renderer, scenePass.colour.texture, velocity, gpuFor.alpha, gpuFor.mode, 1);
       }
-      resolvedKey = r.key;
+      gpuRun = r.run;
+      gpuFirst = r.first;
+      gpuLast = r.last;
       colourKey = frameKey;
     };
     view.before = () => {
@@ -196,7 +208,6 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'r
         const r = runReplay(p);
         gpuFor = p;
         cur = { px: params.px, py: params.py };
-        const i = r.last - r.first;
         const v = show === 'reference' ? 'reference' : params.view;
         gpuView = v === 'resolved' || v === 'current' ? v : null;
         if (v === 'reference') showCpu(referenceFrame(p));
@@ -205,7 +216,7 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'r
         else if (v === 'current') uniforms.image.value = scenePass.colour.texture;
         else if (v === 'history') showCpu(reprojectedHistory(p));
         else if (v === 'velocity') {
-          const vel = r.velocities[i];
+          const vel = r.velocity;
           for (let k = 0; k < W * H; k++) {
             const vx = vel[2 * k];
             const s = Math.min(1, Math.hypot(vx, vel[2 * k + 1]) / V_FULL);

@@ -28,12 +28,34 @@ describe('the model', () => {
     expect(frameAt(2.5)).toBe(75);
     expect(frameAt(-1)).toBe(0);
     expect(frameAt(1e9)).toBe(240);
-    expect(replayStart(75)).toBe(75 - (REPLAY - 1));
-    expect(replayStart(3)).toBe(0);
+    // From the start of the block before n's: 33 to 64 frames, all of them before frame 64.
+    expect([0, 3, 63, 64, 75, 95, 96, 240].map(replayStart)).toEqual([0, 0, 0, 32, 32, 32, 64, 192]);
+    for (let n = 0; n <= 240; n++) {
+      expect(n - replayStart(n) + 1).toBeLessThanOrEqual(2 * REPLAY);
+      if (n >= REPLAY) expect(n - replayStart(n) + 1).toBeGreaterThanOrEqual(REPLAY + 1);
+    }
     const a = runReplay(base);
     const copy = Float64Array.from(a.resolved);
     runReplay({ ...base, t: 1 });
     expect(Array.from(runReplay(base).resolved)).toEqual(Array.from(copy));
+  });
+
+  it('playing forward extends the run frame by frame and gives the same numbers as a fresh replay', () => {
+    for (const mode of ['none', 'ycocg-clip'] as const) {
+      const p = { ...base, mode };
+      const fresh = runReplay(p);
+      const resolved = Float64Array.from(fresh.resolved);
+      const previous = Float64Array.from(fresh.previous);
+      const mask = Uint8Array.from(fresh.mask);
+      runReplay({ ...p, motion: 'static' });
+      // Frames 64 … 75 one at a time (t at each frame's middle), as the clock plays them.
+      for (let n = 64; n <= 75; n++) runReplay({ ...p, t: (n + 0.5) / 30 });
+      const played = runReplay(p);
+      expect([played.first, played.last]).toEqual([32, 75]);
+      expect(Array.from(played.resolved)).toEqual(Array.from(resolved));
+      expect(Array.from(played.previous)).toEqual(Array.from(previous));
+      expect(Array.from(played.mask)).toEqual(Array.from(mask));
+    }
   });
 
   it('the velocity buffer: the disc moves by the difference of its positions, the wall stands still', () => {
@@ -61,9 +83,9 @@ describe('the model', () => {
     for (const mode of ['rgb-clamp', 'ycocg-clamp', 'ycocg-clip', 'variance-clip'] as const) expect(inspect({ ...base, mode }, 15, 36).rejected).toBe(true);
   });
 
-  it('the replay’s first frame keeps (1 − α)^31 = 0.0382 at α = 0.1', () => {
-    expect(startWeight(0.1, REPLAY)).toBeCloseTo(0.9 ** 31, 12);
-    expect(startWeight(0.1, REPLAY)).toBeCloseTo(0.0382, 4);
+  it('the replay’s first frame keeps at most (1 − α)^32 = 0.0343 at α = 0.1 (33 frames or more from frame 32 on)', () => {
+    expect(startWeight(0.1, REPLAY + 1)).toBeCloseTo(0.9 ** 32, 12);
+    expect(startWeight(0.1, REPLAY + 1)).toBeCloseTo(0.0343, 4);
   });
 });
 
@@ -98,9 +120,9 @@ describe('numbers in the text', () => {
 
   it('the PSNR table at frame 75, α = 0.1, 2 px per frame', () => {
     const table: Record<string, number[]> = {
-      static: [30.35, 30.25, 30.25, 30.25, 28.84],
-      pan: [25.63, 25.63, 25.63, 25.63, 25.71],
-      object: [25.6, 26.96, 26.47, 26.69, 26.93],
+      static: [29.16, 29.09, 29.09, 29.09, 28.08],
+      pan: [25.49, 25.49, 25.49, 25.49, 25.59],
+      object: [25.21, 26.44, 26.01, 26.2, 26.48],
     };
     for (const [motion, row] of Object.entries(table)) {
       TAA_MODES.forEach((mode, i) => {
@@ -115,7 +137,7 @@ describe('numbers in the text', () => {
   it('a fractional pan (1.5 px per frame) blurs the history: several dB below the whole-pixel pan', () => {
     const whole = qualityAt({ ...base, motion: 'pan', mode: 'ycocg-clip' }).resolved;
     const half = qualityAt({ ...base, motion: 'pan', mode: 'ycocg-clip', speed: 1.5 });
-    expect(whole).toBeCloseTo(25.63, 2);
+    expect(whole).toBeCloseTo(25.49, 2);
     expect(half.resolved).toBeCloseTo(17.83, 2);
   });
 
