@@ -18,7 +18,7 @@ import { test } from 'vitest';
 import { edgeCoverage, edgeExposure, logLogSlope, rmsErrorAgainstSamples, trapezoidShutter, type TimeStrategy } from '../src/core/sampling';
 import { resolve, TAA_MODES } from '../src/core/taa';
 import { errorCurves, STRIPS, type PixelModel, type TimeSharing } from '../lessons/motion-blur/model';
-import { H, runReplay, W } from '../lessons/taa/model';
+import { frameAt, H, replayStart, runReplay, W } from '../lessons/taa/model';
 import { psnrTable, QUALITY_MOTIONS } from '../lessons/taa/quality';
 import { consume, type BenchResult } from './harness';
 
@@ -40,7 +40,7 @@ test('TAA: PSNR against the 64-sample reference, mode × motion (prints only)', 
     const { rows } = psnrTable(p);
     const ms = performance.now() - t0;
     console.log(
-      `\n### TAA PSNR (dB) against the 64-sample reference, 96 × 64, α ${p.alpha}, speed ${p.speed} px/frame, jitter on (Halton 2, 3; 8 positions), t = ${t} s (32 frames replayed; psnrTable took ${ms.toFixed(0)} ms)\n` +
+      `\n### TAA PSNR (dB) against the 64-sample reference, 96 × 64, α ${p.alpha}, speed ${p.speed} px/frame, jitter on (Halton 2, 3; 8 positions), t = ${t} s (frames ${replayStart(frameAt(t))} … ${frameAt(t)} replayed; psnrTable took ${ms.toFixed(0)} ms)\n` +
         table(
           ['history check', ...QUALITY_MOTIONS],
           rows.map((r) => [r.key === 'raw' ? `${r.label} (raw)` : `\`${r.key}\`: ${r.label}`, ...QUALITY_MOTIONS.map((m) => dB(r.db[m]))]),
