@@ -269,6 +269,19 @@ describe('motion blur as a post-process', () => {
     expect(kept.toFixed(1)).toBe('67.7');
     expect(md).toContain('67.7 %');
   });
+  it('odd distances keep more than their even neighbours (70.7 % at 13 px); from 15 px the sum stops falling', () => {
+    const kept = (t: number) => rowSum(postProcess(post, sharp, velocity, t)) / rowSum(postReference(ref, t));
+    expect((100 * kept(13)).toFixed(1)).toBe('70.7');
+    expect(md).toContain('70.7 %');
+    for (let t = 3; t <= 23; t += 2) {
+      expect(kept(t), `${t} px`).toBeGreaterThan(kept(t - 1));
+      expect(kept(t), `${t} px`).toBeGreaterThan(kept(t + 1));
+    }
+    // Up to 14 px the bar's taps stay on the moving bar; from 15 px they reach the static bar (pixel 26 on).
+    const sums = Array.from({ length: 10 }, (_, i) => rowSum(postProcess(post, sharp, velocity, 15 + i)));
+    expect(Math.min(...sums)).toBeGreaterThan(6.1);
+    expect(Math.max(...sums)).toBeLessThan(6.8);
+  });
   it('the streak stays inside the silhouette; the static bar stays sharp when the reference streak crosses it', () => {
     postProcess(post, sharp, velocity, 12);
     postReference(ref, 12);
