@@ -209,7 +209,7 @@ export default defineLesson({
         const q = qualityAt(world(p));
         return [
           { label: 'PSNR, resolved vs reference', value: `${formatNumber(q.resolved, 2)} dB` },
-          { label: 'PSNR, one jittered sample vs reference', value: `${formatNumber(q.raw, 2)} dB` },
+          { label: 'PSNR, one sample per pixel (no history) vs reference', value: `${formatNumber(q.raw, 2)} dB` },
           { label: 'gain from the history', value: `${formatNumber(q.resolved - q.raw, 2)} dB`, emphasis: q.resolved < q.raw },
         ];
       },

@@ -246,9 +246,9 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'r
 
 const PRECISION_NAME: Record<TargetPrecision, string> = { float: '32-bit float', half: 'half-float', byte: '8-bit' };
 const VIEW_NOTE: Record<string, string> = {
-  current: 'current frame (GPU), one jittered sample per pixel',
-  history: 'history reprojected, before the check',
-  velocity: 'velocity: blue moving right, red left',
-  mask: 'grey kept · orange moved · purple no history',
+  current: 'current frame (GPU), one sample per pixel',
+  history: 'history reprojected, before the check (CPU)',
+  velocity: 'velocity (CPU): blue moving right, red left',
+  mask: 'grey kept · orange moved · purple no history (CPU)',
   reference: '64 jittered samples per pixel (CPU)',
 };

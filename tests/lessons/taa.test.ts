@@ -4,13 +4,15 @@
  */
 import { describe, expect, it } from 'vitest';
 import { expectWithin, lessonQuestions } from '../helpers/lesson-md';
-import { createTaaPixel, effectiveFrames, historyDecay, inspectPixel, reproject, resolve, TAA_MODES } from '../../src/core/taa';
+import { createTaaPixel, effectiveFrames, historyDecay, inspectPixel, psnr, reproject, resolve, TAA_MODES } from '../../src/core/taa';
 import {
   discXAt,
   frameAt,
   H,
   inspect,
+  COLOURS,
   qualityAt,
+  referenceFrame,
   renderFrame,
   REPLAY,
   replayStart,
@@ -141,10 +143,50 @@ describe('numbers in the text', () => {
     expect(half.resolved).toBeCloseTo(17.83, 2);
   });
 
+  it('the readout at the default frame 75: replayed from 32, the first frame weighs 0.9^43 = 0.0108', () => {
+    const r = runReplay(base);
+    expect([r.first, r.last]).toEqual([32, 75]);
+    expect(startWeight(0.1, r.last - r.first + 1).toFixed(4)).toBe('0.0108');
+    expect(lq.md).toContain('0.0108');
+  });
+
+  it('the one-sample frame scores 15.5 to 15.9 dB under every motion', () => {
+    for (const motion of ['static', 'pan', 'object'] as const) {
+      const raw = qualityAt({ ...base, motion }).raw;
+      expect(raw, motion).toBeGreaterThan(15.5);
+      expect(raw, motion).toBeLessThan(15.95);
+    }
+  });
+
+  it('under the pan, frame 75 is striped wall only (block and disc have left the view); its left third scores as well as the still scene', () => {
+    const r = runReplay({ ...base, motion: 'pan', mode: 'ycocg-clip' });
+    const isColour = (k: number, c: readonly number[]) => Math.abs(r.current[k] - c[0]) < 1e-6 && Math.abs(r.current[k + 1] - c[1]) < 1e-6 && Math.abs(r.current[k + 2] - c[2]) < 1e-6;
+    for (let k = 0; k < 4 * W * H; k += 4) expect(isColour(k, COLOURS.block) || isColour(k, COLOURS.disc)).toBe(false);
+    // PSNR of the left 32 columns, still against panned.
+    const third = (p: ResolveParams) => {
+      const a = runReplay(p).resolved;
+      const ref = referenceFrame(p);
+      const w = W / 3;
+      const x = new Float64Array(4 * w * H);
+      const y = new Float64Array(4 * w * H);
+      for (let row = 0; row < H; row++) {
+        x.set(a.subarray(4 * row * W, 4 * (row * W + w)), 4 * row * w);
+        y.set(ref.subarray(4 * row * W, 4 * (row * W + w)), 4 * row * w);
+      }
+      return psnr(x, y, w, H);
+    };
+    const pan = third({ ...base, motion: 'pan', mode: 'ycocg-clip' });
+    const still = third({ ...base, motion: 'static', mode: 'ycocg-clip' });
+    expect(Math.abs(pan - still)).toBeLessThan(0.1);
+  });
+
   it('without jitter a still scene gains nothing: resolved = raw = 20.07 dB', () => {
     const q = qualityAt({ ...base, motion: 'static', jitter: false, mode: 'ycocg-clip' });
     expect(q.resolved).toBeCloseTo(20.07, 2);
     expect(q.resolved - q.raw).toBeCloseTo(0, 9);
+    // Every mode but the variance clip; the variance clip's narrower box blurs towards the mean and gains a little.
+    for (const mode of ['none', 'rgb-clamp', 'ycocg-clamp'] as const) expect(qualityAt({ ...base, motion: 'static', jitter: false, mode }).resolved).toBeCloseTo(20.07, 2);
+    expect(qualityAt({ ...base, motion: 'static', jitter: false, mode: 'variance-clip' }).resolved).toBeGreaterThan(20.07 + 0.1);
   });
 });
 
