@@ -76,8 +76,9 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'r
   return figureScene(ctx, (kit) => {
     const renderer = kit.stage.renderer;
     const support = targetSupport(renderer, 'half');
-    const chain = kit.own(new ResolveChain(W, H, support.precision));
-    const scenePass = kit.own(new TaaScenePass(renderer, WORLD));
+    // The GPU passes, made when a view first needs them (the reference figure never does).
+    let passes: { chain: ResolveChain; scenePass: TaaScenePass } | null = null;
+    const gpu = () => (passes ??= { chain: kit.own(new ResolveChain(W, H, support.precision)), scenePass: kit.own(new TaaScenePass(renderer, WORLD)) });
     const state = createFrameState();
     const shown = new Float32Array(4 * W * H);
     const image = new Float32Array(4 * W * H);
@@ -111,6 +112,7 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'r
     const cpuVelocity = new Float32Array(2 * W * H);
     /** Draws frame n with the scene pass; returns the velocity texture the resolve reads. */
     function drawFrame(p: ResolveParams, n: number): Texture {
+      const { chain, scenePass } = gpu();
       scenePass.setFrame(frameStateAt(state, p, n));
       scenePass.render(renderer);
       if (scenePass.velocity) return scenePass.velocity.texture;
@@ -135,12 +137,12 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'r
       // again at its first frame (taken whole); draw each, resolve it.
       let from = gpuLast + 1;
       if (!(r.run === gpuRun && r.first === gpuFirst && gpuLast < r.last)) {
-        chain.reset();
+        gpu().chain.reset();
         from = r.first;
       }
       for (let k = from; k <= r.last; k++) {
         const velocity = drawFrame(gpuFor, k);
-        chain.resolveTextures(renderer, scenePass.colour.texture, velocity, gpuFor.alpha, gpuFor.mode, 1);
+        gpu().chain.resolveTextures(renderer, gpu().scenePass.colour.texture, velocity, gpuFor.alpha, gpuFor.mode, 1);
       }
       gpuRun = r.run;
       gpuFirst = r.first;
@@ -150,7 +152,7 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'r
     view.before = () => {
       replay();
       // The ping-pong swaps as it replays: point at the latest history only now.
-      if (gpuView === 'resolved') uniforms.image.value = chain.history.previous.texture;
+      if (gpuView === 'resolved') uniforms.image.value = gpu().chain.history.previous.texture;
     };
     const resolvedNote = `resolved (GPU, ${PRECISION_NAME[support.precision]} history${support.fallback ? ': this browser renders to no float targets' : ''})`;
     const viewNote = (v: string) => (v === 'resolved' ? resolvedNote : (VIEW_NOTE[v] ?? ''));
@@ -213,7 +215,7 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'r
         if (v === 'reference') showCpu(referenceFrame(p));
         // The ping-pong swaps while it replays, so view.before() picks the target.
         else if (v === 'resolved') uniforms.image.value = null;
-        else if (v === 'current') uniforms.image.value = scenePass.colour.texture;
+        else if (v === 'current') uniforms.image.value = gpu().scenePass.colour.texture;
         else if (v === 'history') showCpu(reprojectedHistory(p));
         else if (v === 'velocity') {
           const vel = r.velocity;
