@@ -588,7 +588,7 @@ async function keyboardCheck(page: Page): Promise<void> {
   );
   // One round trip reads the last control after its key press and focuses and reads the next; then
   // the press. The page's state is what is checked.
-  type Read = { value: string; param: unknown; focused: boolean };
+  type Read = { value: string; param: unknown; focused: boolean; disabled?: boolean };
   const step = (last: { key: string; param: string | null } | null, next: { key: string; param: string | null } | null) =>
     page.evaluate(
       ({ last, next }) => {
@@ -601,7 +601,7 @@ async function keyboardCheck(page: Page): Promise<void> {
         if (next) {
           const r = read(next);
           r.e.focus();
-          before = { value: r.value, param: r.param, focused: document.activeElement === r.e };
+          before = { value: r.value, param: r.param, focused: document.activeElement === r.e, disabled: r.e.disabled };
         }
         return { after: after && { value: after.value, param: after.param, focused: true }, before };
       },
@@ -617,6 +617,12 @@ async function keyboardCheck(page: Page): Promise<void> {
       if (p.param && sameValue(before.param, r.after.param)) failures.push(`${p.desc}: ${key} did not change __lesson.params.${p.param}`);
     }
     if (!c || !r.before) break;
+    if (r.before.disabled) {
+      // Made inactive by an earlier press (e.g. jitter turned off): nothing to change.
+      test.info().annotations.push({ type: 'skipped control', description: `${c.desc}: disabled after earlier key presses` });
+      pending = null;
+      continue;
+    }
     if (!r.before.focused) failures.push(`${c.desc}: could not take the focus`);
     const key =
       c.kind === 'range' ? (c.atMax ? 'ArrowLeft' : 'ArrowRight') : c.kind === 'number' ? (c.atMax ? 'ArrowDown' : 'ArrowUp') : c.kind === 'select' ? (c.lastOption ? 'ArrowUp' : 'ArrowDown') : 'Space';

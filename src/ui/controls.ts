@@ -15,6 +15,26 @@ export interface Control {
 
 let uid = 0;
 
+/**
+ * Disables a control that does nothing in the current state and says why
+ * beside it (its value is kept), or enables it again (reason null).
+ */
+export function setControlInactive(c: Control, reason: string | null): void {
+  const off = reason !== null;
+  for (const input of c.element.querySelectorAll<HTMLInputElement | HTMLSelectElement | HTMLButtonElement>('input, select, button')) input.disabled = off;
+  c.element.classList.toggle('inactive', off);
+  let note = c.element.querySelector<HTMLElement>(':scope > .control-note');
+  if (off && !note) {
+    note = el('span', { class: 'control-note', id: `control-note-${++uid}` });
+    c.element.append(note);
+    for (const input of c.element.querySelectorAll('input, select')) input.setAttribute('aria-describedby', note.id);
+  }
+  if (note) {
+    note.textContent = reason ?? '';
+    note.hidden = !off;
+  }
+}
+
 export function el<K extends keyof HTMLElementTagNameMap>(
   tag: K,
   attrs: Record<string, string> = {},

@@ -99,6 +99,12 @@ export interface FigureDef<P> {
   plots?: readonly PlotDef<P>[];
   /** Rows of point-list controls in use now (false hides a row), e.g. attractors up to the degree. */
   activeRows?(params: Readonly<P>): Partial<Record<keyof P & string, readonly boolean[]>>;
+  /**
+   * Controls that do nothing in the current state, each with the reason (e.g.
+   * the number of jitter positions while jitter is off): shown disabled with
+   * the reason beside them, their value kept.
+   */
+  inactive?(params: Readonly<P>): Partial<Record<keyof P & string, string>>;
   /** Live readouts shown beside the controls (e.g. "degrees of freedom: 2"). */
   readouts?(params: Readonly<P>): { label: string; value: string; emphasis?: boolean }[];
   /** A button that computes a table on demand (see ComputeDef). */

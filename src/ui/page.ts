@@ -6,7 +6,7 @@
 import { Clock, clock as pageClock, flushRenders } from '../render/loop';
 import { SharedGL, Stage, stageStats, WebGL2Unavailable, type Scene, type Snapshot, type StageInfo, type StageInput } from '../render/stage';
 import { createCompute, type LiveCompute } from './compute';
-import { createControl, el, type Control } from './controls';
+import { createControl, el, setControlInactive, type Control } from './controls';
 import { embedFrameHeight, embedSnippet, embedValues, isEmbed, postHeightToParent } from './embed';
 import type { ClockDef, FigureDef, LessonDef } from './lesson';
 import { createPlot, type LivePlot } from './plots';
@@ -454,12 +454,28 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     });
   }
 
-  /** Hides the rows of point lists that the current state does not use (e.g. attractors above the degree). */
+  /** What each inactive control last showed as its reason (absent: active). */
+  const inactiveShown = new Map<string, string>();
+
+  /**
+   * Hides the rows of point lists that the current state does not use (e.g.
+   * attractors above the degree), and disables the controls that do nothing
+   * in it (with the reason).
+   */
   function showActiveRows() {
+    const inactive = new Map<string, string>();
     for (const f of figures) {
       const rows = f.def.activeRows?.(values);
-      if (!rows) continue;
-      for (const [name, mask] of Object.entries(rows)) for (const c of controls.get(name) ?? []) c.setActive?.(mask as boolean[]);
+      if (rows) for (const [name, mask] of Object.entries(rows)) for (const c of controls.get(name) ?? []) c.setActive?.(mask as boolean[]);
+      const off = f.def.inactive?.(values);
+      if (off) for (const [name, reason] of Object.entries(off)) if (typeof reason === 'string') inactive.set(name, reason);
+    }
+    for (const name of new Set([...inactive.keys(), ...inactiveShown.keys()])) {
+      const reason = inactive.get(name) ?? null;
+      if ((inactiveShown.get(name) ?? null) === reason) continue;
+      for (const c of controls.get(name) ?? []) setControlInactive(c, reason);
+      if (reason === null) inactiveShown.delete(name);
+      else inactiveShown.set(name, reason);
     }
   }
 
