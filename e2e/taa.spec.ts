@@ -32,6 +32,21 @@ test.describe('lesson taa', () => {
       expect((await hashes(page, ['resolve'])).resolve).toBe(extended);
     });
 
+    await test.step('16 jitter positions: frame 75 takes Halton point 12 of 16, a different picture; without jitter the choice is disabled, with the reason', async () => {
+      const eight = (await hashes(page, ['resolve'])).resolve;
+      expect(await readout(page, 'resolve', 'jitter of this frame')).toContain('(Halton point 4 of 8)');
+      const box = page.locator('figure[data-figure="resolve"] input[data-param="jitter16"]');
+      await box.check();
+      await frame(page);
+      expect(await readout(page, 'resolve', 'jitter of this frame')).toContain('(Halton point 12 of 16)');
+      expect((await hashes(page, ['resolve'])).resolve).not.toBe(eight);
+      await setParams(page, { jitter: false });
+      await expect(box).toBeDisabled();
+      await expect(page.locator('figure[data-figure="resolve"] .control.inactive .control-note')).toHaveText(/no jitter/);
+      await setParams(page, { jitter: true, jitter16: false });
+      await expect(box).toBeEnabled();
+    });
+
     await test.step('a pan of 2 px per frame: the two right-hand columns have no history (2 × 64 pixels)', async () => {
       await setParams(page, { motion: 'pan', speed: 2 });
       expect(await readout(page, 'resolve', 'pixels without history')).toBe('128');

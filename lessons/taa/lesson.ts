@@ -19,6 +19,7 @@ import {
   historyDecay,
   inspect,
   jitterAt,
+  jitterPositions,
   MODE_OPTIONS,
   MOTION_OPTIONS,
   qualityAt,
@@ -47,7 +48,8 @@ const params = {
   alpha: { type: 'range', label: 'Weight α of the current frame', min: 0.02, max: 1, step: 0.01, default: 0.1 },
   motion: { type: 'select', label: 'Motion', options: MOTION_OPTIONS, default: 'object' },
   speed: { type: 'range', label: 'Speed', min: 0, max: 4, step: 0.25, default: 2, unit: ' px/frame' },
-  jitter: { type: 'checkbox', label: 'Jitter the samples (Halton 2, 3; 8 positions)', default: true },
+  jitter: { type: 'checkbox', label: 'Jitter the samples (Halton 2, 3)', default: true },
+  jitter16: { type: 'checkbox', label: '16 jitter positions (else 8)', default: false },
   view: { type: 'select', label: 'Show', options: VIEW_OPTIONS, default: 'resolved' },
   px: { type: 'range', label: 'Inspected pixel x', min: 0, max: W - 1, step: 1, default: 15 },
   py: { type: 'range', label: 'Inspected pixel y', min: 0, max: H - 1, step: 1, default: 36 },
@@ -103,9 +105,9 @@ const decayPlot: PlotDef<Params> = {
   },
 };
 
-const qualityState = (p: Readonly<Params>): QualityParams => ({ alpha: p.alpha, speed: p.speed, jitter: p.jitter, t: p.t });
+const qualityState = (p: Readonly<Params>): QualityParams => ({ alpha: p.alpha, speed: p.speed, jitter: p.jitter, jitter16: p.jitter16, t: p.t });
 const qualitySummary = (q: QualityParams) =>
-  `α = ${formatNumber(q.alpha, 2)}, speed ${formatNumber(q.speed, 2)} px/frame, jitter ${q.jitter ? 'on' : 'off'}, t = ${formatNumber(q.t, 2)} s (frame ${frameAt(q.t)})`;
+  `α = ${formatNumber(q.alpha, 2)}, speed ${formatNumber(q.speed, 2)} px/frame, jitter ${q.jitter ? `on (${q.jitter16 ? 16 : 8} positions)` : 'off'}, t = ${formatNumber(q.t, 2)} s (frame ${frameAt(q.t)})`;
 
 /** The PSNR table, one reference or one cell per task, so the page keeps painting and taking input while it runs. */
 async function computeQuality(p: Readonly<Params>, progress: (done: number, of: number) => Promise<void>): Promise<ComputeTable> {
@@ -115,7 +117,7 @@ async function computeQuality(p: Readonly<Params>, progress: (done: number, of: 
   let done = 0;
   for (const motion of QUALITY_MOTIONS) {
     // The 64-sample reference first, in a task of its own (it is cached for the cells after it).
-    referenceFrame({ motion, speed: q.speed, jitter: q.jitter, t: q.t });
+    referenceFrame({ motion, speed: q.speed, jitter: q.jitter, jitter16: q.jitter16, t: q.t });
     await progress(++done, total);
     for (const mode of TAA_MODES) {
       fillPsnrCell(table, motion, mode, psnrCell(q, motion, mode));
@@ -147,7 +149,8 @@ export default defineLesson({
       title: 'Temporal anti-aliasing of a small moving scene',
       description:
         'A 96 by 64 pixel scene, magnified with each pixel a square: a striped wall with a green block and an orange disc. Each frame is drawn on the GPU with one sample per pixel at a jittered position, and a velocity pass gives each pixel its motion since the previous frame; the resolve blends it with the history reprojected along the velocity buffer, after checking the history against the 3 by 3 neighbourhood of the current frame. Under no rejection the disc leaves a trail; a clamp or clip removes it. Other views show the current frame, the reprojected history, the velocity buffer and where the history was rejected.',
-      controls: ['t', 'mode', 'alpha', 'motion', 'speed', 'jitter', 'view'],
+      controls: ['t', 'mode', 'alpha', 'motion', 'speed', 'jitter', 'jitter16', 'view'],
+      inactive: (p) => (p.jitter ? {} : { jitter16: 'no jitter: every frame samples the pixel centres' }),
       clock: { param: 't', duration: DURATION },
       stage: { antialias: false },
       scene: createResolveScene,
@@ -163,7 +166,10 @@ export default defineLesson({
         jitterAt(jit, world(p), r.last);
         return [
           { label: 'frame n', value: `${r.last} (replayed from ${r.first})` },
-          { label: 'jitter of this frame', value: `${formatNumber(jit[0], 3)}, ${formatNumber(jit[1], 3)} px` },
+          {
+            label: 'jitter of this frame',
+            value: `${formatNumber(jit[0], 3)}, ${formatNumber(jit[1], 3)} px${p.jitter ? ` (Halton point ${(r.last % jitterPositions(world(p))) + 1} of ${jitterPositions(world(p))})` : ''}`,
+          },
           { label: 'effective frames (2 − α)/α', value: formatNumber(effectiveFrames(p.alpha), 1) },
           { label: 'weight left on the replay’s first frame', value: formatNumber(startWeight(p.alpha, r.last - r.first + 1), 4) },
           { label: 'pixels whose history was moved', value: `${moved}` },

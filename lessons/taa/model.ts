@@ -18,7 +18,7 @@ export const H = 64;
 export const FPS = 30;
 /** Frames in a replay block: a picture replays from the start of the block before its own (see replayStart). */
 export const REPLAY = 32;
-/** Halton positions before the jitter repeats. */
+/** Halton positions before the jitter repeats (16 with WorldParams.jitter16). */
 export const JITTER_POSITIONS = 8;
 export const DURATION = 8;
 /** The disc: radius, swing amplitude (px), height of its centre. */
@@ -41,6 +41,8 @@ export interface WorldParams {
   /** Pixels per frame: the pan speed, or the disc's top speed. */
   speed: number;
   jitter: boolean;
+  /** Sixteen jitter positions instead of eight (Halton points 1 … 16). */
+  jitter16?: boolean;
 }
 
 export interface ResolveParams extends WorldParams {
@@ -151,15 +153,20 @@ export function frameStateAt(out: FrameState, p: WorldParams, n: number): FrameS
   return out;
 }
 
+/** How many Halton positions the jitter cycles through. */
+export function jitterPositions(p: WorldParams): number {
+  return p.jitter16 ? 2 * JITTER_POSITIONS : JITTER_POSITIONS;
+}
+
 const jit = new Float64Array(2);
 
-/** The jitter of frame n in pixels, each in (−½, ½): Halton (2, 3) point n mod 8 + 1, minus ½ (zero without jitter). */
+/** The jitter of frame n in pixels, each in (−½, ½): Halton (2, 3) point n mod 8 (or 16) + 1, minus ½ (zero without jitter). */
 export function jitterAt(out: Float64Array, p: WorldParams, n: number): Float64Array {
   if (!p.jitter) {
     out[0] = out[1] = 0;
     return out;
   }
-  halton(out, (n % JITTER_POSITIONS) + 1);
+  halton(out, (n % jitterPositions(p)) + 1);
   out[0] -= 0.5;
   out[1] -= 0.5;
   return out;
@@ -254,7 +261,7 @@ export function replayStart(n: number): number {
  */
 export function runReplay(p: ResolveParams): Replay {
   const n = frameAt(p.t);
-  const run = `${p.motion}|${p.speed}|${p.jitter}|${p.mode}|${p.alpha}`;
+  const run = `${p.motion}|${p.speed}|${p.jitter}|${jitterPositions(p)}|${p.mode}|${p.alpha}`;
   const key = `${run}|${n}`;
   if (replay.key === key) return replay;
   const first = replayStart(n);

@@ -15,6 +15,7 @@ export interface QualityParams {
   alpha: number;
   speed: number;
   jitter: boolean;
+  jitter16?: boolean;
   t: number;
 }
 
@@ -45,7 +46,7 @@ export function psnrCell(p: QualityParams, motion: Motion, mode: TaaMode): { res
   checkParams(p);
   check(QUALITY_MOTIONS.includes(motion), `unknown motion ${String(motion)}`);
   check(TAA_MODES.includes(mode), `unknown mode ${String(mode)}`);
-  const world = { motion, speed: p.speed, jitter: p.jitter, t: p.t };
+  const world = { motion, speed: p.speed, jitter: p.jitter, jitter16: p.jitter16, t: p.t };
   // The replay and the reference live in shared arrays: both are read before the next call replaces them.
   const r = runReplay({ ...world, mode, alpha: p.alpha });
   const ref = referenceFrame(world);

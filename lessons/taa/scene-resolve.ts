@@ -19,7 +19,7 @@ import type { SceneContext } from '../../src/render/stage';
 import { palette } from '../../src/render/theme';
 import { View2D } from '../../src/render/view';
 import { world, type Params } from './lesson';
-import { createFrameState, H, MODE_OPTIONS, referenceFrame, renderFrame, reprojectedHistory, runReplay, W, WORLD, frameStateAt, type ResolveParams } from './model';
+import { createFrameState, H, jitterPositions, MODE_OPTIONS, referenceFrame, renderFrame, reprojectedHistory, runReplay, W, WORLD, frameStateAt, type ResolveParams } from './model';
 
 const vertexShader = `precision highp float;
 uniform mat4 modelViewMatrix;
@@ -125,7 +125,7 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'r
       // Only the resolved and current views need the GPU; it runs when one of them is shown.
       if (!gpuFor || !gpuView) return;
       const r = runReplay(gpuFor);
-      const frameKey = `${gpuFor.motion}|${gpuFor.speed}|${gpuFor.jitter}|${r.last}`;
+      const frameKey = `${gpuFor.motion}|${gpuFor.speed}|${gpuFor.jitter}|${jitterPositions(gpuFor)}|${r.last}`;
       if (gpuView === 'current') {
         if (colourKey === frameKey) return;
         drawFrame(gpuFor, r.last);

@@ -10,6 +10,7 @@ import {
   frameAt,
   H,
   inspect,
+  jitterAt,
   COLOURS,
   qualityAt,
   referenceFrame,
@@ -178,6 +179,24 @@ describe('numbers in the text', () => {
     const pan = third({ ...base, motion: 'pan', mode: 'ycocg-clip' });
     const still = third({ ...base, motion: 'static', mode: 'ycocg-clip' });
     expect(Math.abs(pan - still)).toBeLessThan(0.1);
+  });
+
+  it('16 jitter positions: still 29.16 → 30.77 dB (α = 0.1) and 28.69 → 31.90 dB (α = 0.04); the pan 25.49 → 24.94 dB', () => {
+    const still = { ...base, motion: 'static' as const, mode: 'none' as const };
+    expect(qualityAt(still).resolved).toBeCloseTo(29.16, 2);
+    expect(qualityAt({ ...still, jitter16: true }).resolved).toBeCloseTo(30.77, 2);
+    expect(qualityAt({ ...still, alpha: 0.04 }).resolved).toBeCloseTo(28.69, 2);
+    expect(qualityAt({ ...still, alpha: 0.04, jitter16: true }).resolved).toBeCloseTo(31.9, 2);
+    expect(qualityAt({ ...still, motion: 'pan', jitter16: true }).resolved).toBeCloseTo(24.94, 2);
+    // The jitter cycles through Halton points 1 … 16: frame 8 is point 9, not point 1 again.
+    const a = new Float64Array(2);
+    const b = new Float64Array(2);
+    jitterAt(a, { ...still, jitter16: true }, 8);
+    jitterAt(b, { ...still, jitter16: true }, 0);
+    expect(Array.from(a)).not.toEqual(Array.from(b));
+    jitterAt(a, still, 8);
+    jitterAt(b, still, 0);
+    expect(Array.from(a)).toEqual(Array.from(b));
   });
 
   it('without jitter a still scene gains nothing: resolved = raw = 20.07 dB', () => {
