@@ -53,3 +53,25 @@ export function printGroup(title: string, results: BenchResult[], extra: Record<
   for (const row of rows) lines.push(`| ${row.join(' | ')} |`);
   console.log(lines.join('\n'));
 }
+
+/**
+ * Fastest ns per call of `frame` over 7 rounds of about minMs / 7 each, after
+ * a warm-up that doubles the calls per round up to `maxFrames` (a shared
+ * machine only adds time, so the fastest round is the measure).
+ */
+export function timeFrames(name: string, frame: () => void, minMs = 100, maxFrames = 1 << 12): BenchResult {
+  let frames = 1;
+  for (;;) {
+    const t0 = performance.now();
+    for (let f = 0; f < frames; f++) frame();
+    if (performance.now() - t0 > minMs / 7 || frames > maxFrames) break;
+    frames *= 2;
+  }
+  const rounds: number[] = [];
+  for (let r = 0; r < 7; r++) {
+    const t0 = performance.now();
+    for (let f = 0; f < frames; f++) frame();
+    rounds.push(((performance.now() - t0) * 1e6) / frames);
+  }
+  return { name, nsPerOp: Math.min(...rounds) };
+}

@@ -27,7 +27,7 @@ import { forwardKinematics, inverseBindMatrices, skinningMatrices } from '../src
 import { dualQuatsFromMatrices, skinDQS, skinLBS } from '../src/core/skinning';
 import { mulberry32 } from '../tests/helpers/rng';
 import { SEED } from '../tests/helpers/tolerance';
-import { consume, printGroup, type BenchResult } from './harness';
+import { consume, printGroup, timeFrames } from './harness';
 
 const VERTICES = 100_000;
 const BONES = 64;
@@ -38,24 +38,6 @@ const BONE_LENGTH = 0.5;
  * steadiest estimate of the kernel's own cost.
  */
 const PASSES = 5;
-
-/** Fastest ns per frame over 7 rounds of about minMs / 7 each, after a warm-up. */
-function timeFrames(name: string, frame: () => void, minMs = 100): BenchResult {
-  let frames = 1;
-  for (;;) {
-    const t0 = performance.now();
-    for (let f = 0; f < frames; f++) frame();
-    if (performance.now() - t0 > minMs / 7 || frames > 1 << 12) break;
-    frames *= 2;
-  }
-  const rounds: number[] = [];
-  for (let r = 0; r < 7; r++) {
-    const t0 = performance.now();
-    for (let f = 0; f < frames; f++) frame();
-    rounds.push(((performance.now() - t0) * 1e6) / frames);
-  }
-  return { name, nsPerOp: Math.min(...rounds) };
-}
 
 test('CPU skinning, 100k vertices × 64 bones: ours (LBS, DQS) vs three.js applyBoneTransform (prints only)', () => {
   const rnd = mulberry32(SEED);

@@ -20,7 +20,7 @@ import { resolve, TAA_MODES } from '../src/core/taa';
 import { errorCurves, STRIPS, type PixelModel, type TimeSharing } from '../lessons/motion-blur/model';
 import { frameAt, H, replayStart, runReplay, W } from '../lessons/taa/model';
 import { psnrTable, QUALITY_MOTIONS } from '../lessons/taa/quality';
-import { consume, type BenchResult } from './harness';
+import { consume, timeFrames, type BenchResult } from './harness';
 
 /** The TAA lesson's defaults (lessons/taa/lesson.ts). */
 const TAA_DEFAULTS = { alpha: 0.1, speed: 2, jitter: true, t: 2.5 };
@@ -85,24 +85,6 @@ test('motion blur: RMS error against the exact exposure by samples N, three stra
   );
 });
 
-/** Fastest ns per frame over 7 rounds of about minMs / 7 each, after a warm-up (a shared machine only adds time). */
-function timeFrames(name: string, frame: () => void, minMs = 150): BenchResult {
-  let frames = 1;
-  for (;;) {
-    const t0 = performance.now();
-    for (let f = 0; f < frames; f++) frame();
-    if (performance.now() - t0 > minMs / 7 || frames > 1 << 14) break;
-    frames *= 2;
-  }
-  const rounds: number[] = [];
-  for (let r = 0; r < 7; r++) {
-    const t0 = performance.now();
-    for (let f = 0; f < frames; f++) frame();
-    rounds.push(((performance.now() - t0) * 1e6) / frames);
-  }
-  return { name, nsPerOp: Math.min(...rounds) };
-}
-
 test('TAA: CPU resolve of one 96 × 64 frame per mode against a plain copy (prints only)', () => {
   // Real inputs: the last frame of the lesson's default replay (the disc swinging) and its history.
   const r = runReplay({ ...TAA_DEFAULTS, motion: 'object', mode: 'ycocg-clip' });
@@ -117,11 +99,12 @@ test('TAA: CPU resolve of one 96 × 64 frame per mode against a plain copy (prin
     consume(out[n >> 1]);
   };
   const results: BenchResult[] = [];
+  const time = (name: string, frame: () => void) => timeFrames(name, frame, 150, 1 << 14);
   for (let pass = 0; pass < 3; pass++) {
-    const round: BenchResult[] = [timeFrames('plain copy (Float32 → Float64 loop)', copy)];
+    const round: BenchResult[] = [time('plain copy (Float32 → Float64 loop)', copy)];
     for (const mode of TAA_MODES)
       round.push(
-        timeFrames(`resolve \`${mode}\``, () => {
+        time(`resolve \`${mode}\``, () => {
           resolve(out, current, history, velocity, W, H, TAA_DEFAULTS.alpha, mode);
           consume(out[n >> 1]);
         }),

@@ -8,7 +8,7 @@
  * brightness from the background to the ink. Below, the velocity buffer:
  * the travel of what covers each pixel.
  */
-import { Color, Mesh, MeshBasicMaterial, PlaneGeometry, ShaderMaterial, type WebGLRenderer } from 'three';
+import { Color, Mesh, MeshBasicMaterial, PlaneGeometry, ShaderMaterial } from 'three';
 import { figureScene, split, whole } from '../../src/render/figure';
 import { Stroke, View2D } from '../../src/render/gizmos2d';
 import { VelocityBlur } from '../../src/render/gpu/velocity-blur';
@@ -42,20 +42,11 @@ void main() {
   #include <colorspace_fragment>
 }`;
 
-/** A view that runs the blur pass before it draws, when the distance changed. */
-class BlurView extends View2D {
-  before: ((renderer: WebGLRenderer) => void) | null = null;
-  override render(renderer: WebGLRenderer, canvasHeight: number): void {
-    this.before?.(renderer);
-    super.render(renderer, canvasHeight);
-  }
-}
-
 export function createPostScene(ctx: SceneContext<P>) {
   return figureScene(ctx, ({ labels, own, stage }) => {
     const renderer = stage.renderer;
     // Room under the axis for the GPU strip and its label.
-    const row = new BlurView(-0.5, POST_W + 0.5, STRIP_Y0 - STRIP_H - 2.4, 1.3 * YS, palette.background, 'width');
+    const row = new View2D(-0.5, POST_W + 0.5, STRIP_Y0 - STRIP_H - 2.4, 1.3 * YS, palette.background, 'width');
     const vel = new View2D(-0.5, POST_W + 0.5, -0.5, 24 * VS + 2.5, palette.panel, 'width');
     const axis = new Stroke(2, palette.axis, 1.5, -0.2);
     const reference = new Stroke(2 * POST_W, palette.ink, 2.5, 0.2);

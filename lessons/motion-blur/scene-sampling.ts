@@ -5,7 +5,7 @@
  * exact exposure; then regular, stratified and random times. Times are drawn
  * per pixel or shared by the whole frame (model.ts, fillSampleTimes).
  */
-import { Color, DataTexture, FloatType, Mesh, NearestFilter, PlaneGeometry, RGBAFormat, ShaderMaterial, type Texture, type WebGLRenderer } from 'three';
+import { Color, DataTexture, FloatType, Mesh, NearestFilter, PlaneGeometry, RGBAFormat, ShaderMaterial, type Texture } from 'three';
 import { figureScene, whole } from '../../src/render/figure';
 import { View2D } from '../../src/render/gizmos2d';
 import { BarAccumulation } from '../../src/render/gpu/motion-blur';
@@ -50,18 +50,9 @@ void main() {
   gl_FragColor = vec4(mix(background, ink, v), 1.0);
 }`;
 
-/** A view that runs the accumulation passes before it draws, when its input changed. */
-class AccumulatingView extends View2D {
-  before: ((renderer: WebGLRenderer) => void) | null = null;
-  override render(renderer: WebGLRenderer, canvasHeight: number): void {
-    this.before?.(renderer);
-    super.render(renderer, canvasHeight);
-  }
-}
-
 export function createSamplingScene(ctx: SceneContext<P>) {
   return figureScene(ctx, ({ stage, labels, own }) => {
-    const view = new AccumulatingView(-0.5, STRIP_W + 0.5, -1, WORLD_H, palette.background);
+    const view = new View2D(-0.5, STRIP_W + 0.5, -1, WORLD_H, palette.background);
     const renderer = stage.renderer;
     const accumulation = own(new BarAccumulation(renderer, STRIP_W, IMAGE_H, MAX_SAMPLES));
     const exactData = new Float32Array(STRIP_W * 4);

@@ -11,6 +11,7 @@
 import { halton } from '../../src/core/sampling';
 import { stepsAt } from '../../src/core/simulation';
 import { createTaaPixel, effectiveFrames, historyDecay, inspectPixel, psnr, reproject, resolve, type TaaMode, type TaaPixel } from '../../src/core/taa';
+import type { TaaFrameState } from '../../src/render/gpu/taa-scene';
 import { lightPalette } from '../../src/render/theme';
 
 export const W = 96;
@@ -125,15 +126,8 @@ export function colourAtPoint(out: Float32Array, p: WorldParams, n: number, sx: 
   return out;
 }
 
-/** What the GPU scene needs for frame n: camera pan and disc x now and one frame before, jitter (core px, y down). */
-export interface FrameState {
-  pan: number;
-  discX: number;
-  previousPan: number;
-  previousDiscX: number;
-  jitterX: number;
-  jitterY: number;
-}
+/** What the GPU scene needs for frame n (src/render/gpu/taa-scene.ts): camera pan and disc x now and one frame before, jitter (core px, y down). */
+export type FrameState = TaaFrameState;
 
 export function createFrameState(): FrameState {
   return { pan: 0, discX: 0, previousPan: 0, previousDiscX: 0, jitterX: 0, jitterY: 0 };

@@ -10,7 +10,7 @@
  * neighbourhood are outlined; a click picks a pixel (the x and y sliders do
  * it from the keyboard).
  */
-import { DataTexture, DoubleSide, GLSL3, Mesh, PlaneGeometry, RawShaderMaterial, Uniform, Vector2, Vector3, type Texture, type WebGLRenderer } from 'three';
+import { DataTexture, DoubleSide, GLSL3, Mesh, PlaneGeometry, RawShaderMaterial, Uniform, Vector2, Vector3, type Texture } from 'three';
 import { figureScene, whole } from '../../src/render/figure';
 import { targetSupport, type TargetPrecision } from '../../src/render/gpu';
 import { TaaScenePass } from '../../src/render/gpu/taa-scene';
@@ -62,15 +62,6 @@ const LEFT = rgb(palette.vermillion);
 /** Speed (px per frame) shown at full colour in the velocity view. */
 const V_FULL = 4;
 
-/** A view that brings the GPU history up to date just before it renders (also after a context restore). */
-class ResolveView extends View2D {
-  before: () => void = () => {};
-  override render(renderer: WebGLRenderer, canvasHeight: number): void {
-    this.before();
-    super.render(renderer, canvasHeight);
-  }
-}
-
 /** `show`: 'param' follows the Show control; 'reference' always shows the 64-sample reference. */
 export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'reference' = 'param') {
   return figureScene(ctx, (kit) => {
@@ -83,7 +74,7 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'r
     const shown = new Float32Array(4 * W * H);
     const image = new Float32Array(4 * W * H);
     const cpuTexture: DataTexture = kit.own(floatDataTexture(shown, W, H, 4));
-    const view = new ResolveView(0, W, 0, H, palette.panel);
+    const view = new View2D(0, W, 0, H, palette.panel);
     const uniforms = {
       image: new Uniform<Texture | null>(null),
       size: new Uniform(new Vector2(W, H)),

@@ -394,8 +394,9 @@ function gatherNeighbourhood(current: ArrayLike<number> | null, width: number, h
 
 /**
  * The whole resolve of pixel (x, y) into `d` (inputs already validated). The
- * neighbourhood comes from the current frame, or from boxSpace when
- * `fromBoxSpace` (filled by `resolve` for the same frame and space).
+ * box comes from the current frame's neighbourhood, from boxSpace's
+ * (`from` 'boxSpace'), or ready-made from boxLo/boxHi (`from` 'boxes'); both
+ * are filled by `resolve` for the same frame and space.
  */
 function resolveAt(
   d: TaaPixel,

@@ -31,8 +31,15 @@ export abstract class View {
 
   protected abstract fit(): void;
 
+  /**
+   * Runs just before the view renders, on every render (a context restore
+   * included): a GPU pass whose output the view shows brings it up to date here.
+   */
+  before: ((renderer: WebGLRenderer) => void) | null = null;
+
   /** Renders into this view's viewport (scissored) of a canvas `canvasHeight` CSS px tall. */
   render(renderer: WebGLRenderer, canvasHeight: number): void {
+    this.before?.(renderer);
     const yGl = canvasHeight - this.y - this.height;
     renderer.setScissorTest(true);
     renderer.setViewport(this.x, yGl, this.width, this.height);
