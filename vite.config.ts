@@ -17,6 +17,8 @@ export default defineConfig({
     target: 'es2022',
     chunkSizeWarningLimit: 800,
   },
+  // The exercise worker is a module worker (new Worker(url, { type: 'module' })), split into chunks like the page.
+  worker: { format: 'es' },
   server: { port: 5173 },
   preview: { port: 4173 },
 });

@@ -47,12 +47,13 @@ function layerOf(file: string, spec: string): string {
 const allowed: Record<string, (layer: string) => boolean> = {
   'src/core': (l) => l === 'src/core',
   'src/render': (l) => ['src/core', 'src/render', 'three'].includes(l),
-  'src/ui': (l) => ['src/core', 'src/render', 'src/ui', 'three', 'uplot'].includes(l),
+  // src/exercises only as the worker's URL and the protocol's types (checked below): the graders never load with the page.
+  'src/ui': (l) => ['src/core', 'src/render', 'src/ui', 'src/exercises', 'three', 'uplot', '@codemirror', '@lezer'].includes(l),
   lessons: (l) => ['src/core', 'src/render', 'src/ui', 'lessons', 'three'].includes(l),
   // The service worker runs in its own global scope: it may use only itself.
   'src/sw': (l) => l === 'src/sw',
   // The graders run in Node (vitest) and in a Worker: the math and fast-check, nothing that draws.
-  'src/exercises': (l) => ['src/core', 'src/exercises', 'fast-check'].includes(l),
+  'src/exercises': (l) => ['src/core', 'src/exercises', 'fast-check', 'sucrase'].includes(l),
 };
 
 describe('importsOf', () => {
@@ -84,6 +85,15 @@ describe('layers only import downward', () => {
       });
     }
   }
+  it('src/ui takes from src/exercises only the worker URL and type-only imports (the graders stay out of the page bundle)', () => {
+    for (const file of files('src/ui')) {
+      const src = readFileSync(join(root, file), 'utf8');
+      for (const spec of imports(file).filter((s) => layerOf(file, s) === 'src/exercises')) {
+        const typeOnly = new RegExp(`^\\s*import\\s+type\\s[^;]*from\\s+['"]${spec.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}['"]`, 'm').test(src);
+        expect(spec.endsWith('?worker&url') || typeOnly, `${file} imports ${spec}`).toBe(true);
+      }
+    }
+  });
   it('src/core and src/exercises use no DOM or browser globals', () => {
     for (const file of [...files('src/core'), ...files('src/exercises')]) {
       const src = readFileSync(join(root, file), 'utf8').replace(/\/\*[\s\S]*?\*\/|\/\/.*$/gm, '');

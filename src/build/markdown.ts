@@ -12,6 +12,11 @@
  *                                  > explanation
  *                                  :::
  *
+ *   ::: exercise <id>              (an exercise of src/exercises: its task, signature and starter
+ *   more of the task (Markdown)     come from there; `source:` is the solution shown after a failed
+ *   source: module.fn               check)
+ *   :::
+ *
  * The build refuses a malformed block, naming the file and line: one never
  * closed, one opened inside another (the first lacks its ":::"), a ":::" that
  * closes nothing, and an unknown type ("::: note").
@@ -33,6 +38,16 @@ export interface RenderContext {
   root: string;
   /** The lesson.md path from the root: error messages, and the folder of "./" source references. */
   file: string;
+  /** The exercise of this id (src/exercises), for `::: exercise <id>`; absent: the lesson may have none. */
+  exercise?(id: string): ExerciseText | undefined;
+}
+
+/** What the page shows of an exercise before any script runs. */
+export interface ExerciseText {
+  name: string;
+  params: readonly string[];
+  task: string;
+  starter: string;
 }
 
 export interface RenderedLesson {
@@ -47,6 +62,8 @@ export interface RenderedLesson {
   words: number;
   /** Files the listings cut from (paths from the root): the site carries each whole, see {@link wholeFilePath}. */
   sourceFiles: string[];
+  /** The ids of the lesson's exercises, in page order. */
+  exercises: string[];
 }
 
 /** Where the site keeps the whole text of a listed file, from the site root: "Open the whole file". */
@@ -188,7 +205,7 @@ const escapeHtml = (s: string) =>
   s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 
 /** The block types a lesson may use (see the header). */
-const BLOCK_TYPES = ['figure', 'question'];
+const BLOCK_TYPES = ['figure', 'question', 'exercise'];
 
 /**
  * A directive line: ":::" followed by a word opens a block of that type,
@@ -210,6 +227,7 @@ export function renderLessonBody(body: string, ctx: RenderContext): RenderedLess
   const sourceFiles = new Set<string>();
   let questions = 0;
   const questionIds: string[] = [];
+  const exerciseIds: string[] = [];
   let prose: string[] = [];
   const env: HeadingEnv = { headings: [], ids: new Set() };
   const flush = () => {
@@ -228,7 +246,7 @@ export function renderLessonBody(body: string, ctx: RenderContext): RenderedLess
       continue;
     }
     if (d.type === '') throw new Error(`${where}: ":::" closes no block (a block opens with "::: figure <id>" or "::: question …")`);
-    if (!BLOCK_TYPES.includes(d.type)) throw new Error(`${where}: unknown block type "::: ${d.type}" (${BLOCK_TYPES.join(' or ')})`);
+    if (!BLOCK_TYPES.includes(d.type)) throw new Error(`${where}: unknown block type "::: ${d.type}" (${BLOCK_TYPES.slice(0, -1).join(', ')} or ${BLOCK_TYPES.at(-1)})`);
     flush();
     const block: string[] = [];
     let j = i + 1;
@@ -249,6 +267,13 @@ export function renderLessonBody(body: string, ctx: RenderContext): RenderedLess
       if (figures.includes(id)) throw new Error(`${where}: figure "${id}" appears twice`);
       figures.push(id);
       out.push(renderFigure(id, block, md, ctx, where, sourceFiles));
+    } else if (d.type === 'exercise') {
+      const id = d.rest;
+      const text = ctx.exercise?.(id);
+      if (!text) throw new Error(`${where}: no exercise "${id}" in src/exercises (its index lists the exercises)`);
+      if (exerciseIds.includes(id)) throw new Error(`${where}: exercise "${id}" appears twice`);
+      exerciseIds.push(id);
+      out.push(renderExercise(id, text, block, md, ctx, where, sourceFiles, env));
     } else {
       questions++;
       out.push(renderQuestion(questions, d.rest, block, md, inline, where, questionIds));
@@ -258,7 +283,60 @@ export function renderLessonBody(body: string, ctx: RenderContext): RenderedLess
   if (fence !== null) throw new Error(`${ctx.file}: a code fence ${fence} is never closed`);
   flush();
   const html = out.join('\n');
-  return { html, figures, questions, questionIds, headings: env.headings, words: countWords(html), sourceFiles: [...sourceFiles] };
+  return { html, figures, questions, questionIds, headings: env.headings, words: countWords(html), sourceFiles: [...sourceFiles], exercises: exerciseIds };
+}
+
+/** A listing of a `source:` reference, folded: the figures' "Read the code" and an exercise's solution. */
+function listing(ref: string, ctx: RenderContext, where: string, sourceFiles: Set<string>, summary: string, extraClass = '', hidden = false): string {
+  const { name, file, language, html } = resolveSource(ctx.root, ref, dirname(ctx.file), where);
+  sourceFiles.add(file);
+  // Lesson pages sit two folders below the site root (lessons/<slug>/).
+  return (
+    `<details class="source-view${extraClass ? ` ${extraClass}` : ''}"${hidden ? ' hidden' : ''}><summary>${summary} <code>${escapeHtml(name)}</code> ` +
+    `<span class="source-file">${escapeHtml(file)}</span></summary>` +
+    `<pre><code class="hljs language-${language}">${html}</code></pre>` +
+    `<p class="source-whole"><a href="../../${escapeHtml(wholeFilePath(file))}">Open the whole file, ${escapeHtml(file)}</a></p></details>`
+  );
+}
+
+/**
+ * An exercise: its heading (in the table of contents), the task, the
+ * signature and the starter as text (what print and a page without
+ * JavaScript show), and the solution's listing, hidden until a failed check.
+ */
+function renderExercise(
+  id: string,
+  text: ExerciseText,
+  block: string[],
+  md: Markdown,
+  ctx: RenderContext,
+  where: string,
+  sourceFiles: Set<string>,
+  env: HeadingEnv,
+): string {
+  const sources: string[] = [];
+  const prose: string[] = [];
+  for (const line of block) {
+    const s = /^source:\s*(.+)$/.exec(line.trim());
+    if (s) sources.push(...s[1].split(',').map((x) => x.trim()).filter(Boolean));
+    else prose.push(line);
+  }
+  if (sources.length === 0) throw new Error(`${where}: an exercise needs "source: module.fn", the solution shown after a failed check`);
+  const signature = `${text.name}(${text.params.join(', ')})`;
+  const title = `Exercise: write ${signature}`;
+  const headingAnchor = headingId(title, env.ids);
+  env.headings.push({ id: headingAnchor, text: `Exercise: write <code>${escapeHtml(signature)}</code>` });
+  const more = prose.join('\n').trim();
+  return (
+    `<section class="exercise" id="exercise-${id}" data-exercise="${id}" data-name="${escapeHtml(text.name)}" data-params="${escapeHtml(text.params.join(', '))}" aria-labelledby="${headingAnchor}">\n` +
+    `<h2 id="${headingAnchor}">Exercise: write <code>${escapeHtml(signature)}</code></h2>\n` +
+    `<p class="exercise-task">${md.renderInline(text.task)}</p>\n` +
+    (more ? `<div class="exercise-more-task">${md.render(more, env as unknown as Record<string, unknown>)}</div>\n` : '') +
+    `<pre class="exercise-starter"><code class="language-js">${escapeHtml(text.starter.replace(/\n+$/, ''))}</code></pre>\n` +
+    `<p class="exercise-needs-js">Checking your code needs JavaScript: with it, this becomes an editor, and the lesson's own properties grade what you write.</p>\n` +
+    sources.map((ref) => listing(ref, ctx, where, sourceFiles, 'A solution: the course’s', 'exercise-solution', true)).join('\n') +
+    `</section>\n`
+  );
 }
 
 function renderFigure(id: string, block: string[], md: Markdown, ctx: RenderContext, where: string, sourceFiles: Set<string>): string {
@@ -269,17 +347,7 @@ function renderFigure(id: string, block: string[], md: Markdown, ctx: RenderCont
     if (s) sources.push(...s[1].split(',').map((x) => x.trim()).filter(Boolean));
     else caption.push(line);
   }
-  const listings = sources.map((ref) => {
-    const { name, file, language, html } = resolveSource(ctx.root, ref, dirname(ctx.file), where);
-    sourceFiles.add(file);
-    // Lesson pages sit two folders below the site root (lessons/<slug>/).
-    return (
-      `<details class="source-view"><summary>Read the code: <code>${escapeHtml(name)}</code> ` +
-      `<span class="source-file">${escapeHtml(file)}</span></summary>` +
-      `<pre><code class="hljs language-${language}">${html}</code></pre>` +
-      `<p class="source-whole"><a href="../../${escapeHtml(wholeFilePath(file))}">Open the whole file, ${escapeHtml(file)}</a></p></details>`
-    );
-  });
+  const listings = sources.map((ref) => listing(ref, ctx, where, sourceFiles, 'Read the code:'));
   const cap = caption.join('\n').trim();
   // A still of the default state (scripts/stills.mjs writes it; optional, so a fresh clone builds without a browser).
   const still = existsSync(join(ctx.root, dirname(ctx.file), 'stills', `${id}.jpg`))

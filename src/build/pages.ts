@@ -5,7 +5,9 @@
  */
 import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { renderLessonBody, wholeFilePath, type RenderedLesson } from './markdown.ts';
+import { renderLessonBody, wholeFilePath, type ExerciseText, type RenderContext, type RenderedLesson } from './markdown.ts';
+import { exercises } from '../exercises/index.ts';
+import { exerciseProgressId } from '../ui/progress.ts';
 import { repositoryFiles } from './source.ts';
 
 export interface LessonMeta {
@@ -180,6 +182,15 @@ export function footer(site: SiteInfo, root = './'): string {
   }</footer>`;
 }
 
+/** An exercise's text for its `::: exercise <id>` block (src/exercises is its one source). */
+export function exerciseText(id: string): ExerciseText | undefined {
+  const e = exercises.find((x) => x.id === id);
+  return e && { name: e.signature.name, params: e.signature.params, task: e.task, starter: e.starter };
+}
+
+/** How the site renders a lesson's prose (tests render fragments without the exercises). */
+export const renderContext = (root: string, file: string): RenderContext => ({ root, file, exercise: exerciseText });
+
 /** What the home page's cards show of each lesson, taken from its rendered prose. */
 export interface LessonFacts {
   minutes: number;
@@ -189,7 +200,8 @@ export interface LessonFacts {
 }
 
 export function lessonFacts(r: RenderedLesson): LessonFacts {
-  return { minutes: readingMinutes(r.words), questions: r.questions, questionIds: r.questionIds };
+  // A passed exercise counts on the card beside the answers (progress.ts keeps both under these ids).
+  return { minutes: readingMinutes(r.words), questions: r.questions, questionIds: [...r.questionIds, ...r.exercises.map(exerciseProgressId)] };
 }
 
 export function homePage(lessons: LessonMeta[], facts: Map<string, LessonFacts> = new Map(), site: SiteInfo = {}): string {
@@ -248,7 +260,7 @@ export function lessonPage(
   lesson: LessonMeta,
   lessons: LessonMeta[],
   root: string,
-  rendered: RenderedLesson = renderLessonBody(lesson.body, { root, file: lesson.file }),
+  rendered: RenderedLesson = renderLessonBody(lesson.body, renderContext(root, lesson.file)),
   site: SiteInfo = {},
 ): { html: string; figures: string[] } {
   if (/\sstyle="/.test(rendered.html)) {
@@ -431,7 +443,7 @@ export function writePages(
   const oembeds: Record<string, string> = {};
   const sources: Record<string, string> = {};
   for (const l of lessons) {
-    const rendered = renderLessonBody(l.body, { root, file: l.file });
+    const rendered = renderLessonBody(l.body, renderContext(root, l.file));
     facts.set(l.slug, lessonFacts(rendered));
     for (const f of rendered.sourceFiles) sources[wholeFilePath(f)] = readFileSync(join(root, f), 'utf8');
     const { html, figures } = lessonPage(l, lessons, root, rendered, site);

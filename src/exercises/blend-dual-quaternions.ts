@@ -89,6 +89,15 @@ export const exercise: Exercise = {
   lesson: 'lbs-vs-dqs',
   signature: { name: 'blendDualQuaternions', params: ['dqs', 'weights'] },
   task: 'Return the weighted sum of the unit dual quaternions dqs, each sign chosen against the one of largest weight, normalized to a unit dual quaternion.',
+  starter: `function blendDualQuaternions(dqs, weights) {
+  // dqs[i] is [x, y, z, w, dx, dy, dz, dw]: the real part, then the dual part.
+  const sum = [0, 0, 0, 0, 0, 0, 0, 0];
+  for (let i = 0; i < dqs.length; i++) {
+    for (let k = 0; k < 8; k++) sum[k] += weights[i] * dqs[i][k];
+  }
+  return sum;
+}
+`,
   properties,
   reference,
 };

@@ -69,6 +69,13 @@ export const exercise: Exercise = {
   lesson: 'interpolation',
   signature: { name: 'deCasteljau', params: ['points', 't'] },
   task: 'Return the point at t on the Bézier curve with these control points (any degree ≥ 1, any dimension), by repeated linear interpolation.',
+  starter: `function deCasteljau(points, t) {
+  // Lerp each pair of neighbours at t, then do it again on the new points,
+  // until one point is left.
+  let level = points.map((p) => p.slice());
+  return level[0];
+}
+`,
   properties,
   reference,
 };

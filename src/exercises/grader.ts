@@ -45,6 +45,12 @@ export interface Exercise {
   signature: Signature;
   /** One sentence. */
   task: string;
+  /**
+   * The source text the editor starts with: it defines the function by the
+   * signature's name and compiles, and its body is a beginning, not an answer
+   * (the grader rejects it).
+   */
+  starter: string;
   properties: Property[];
   /** src/core's function in the exercise's style (returns a new value): what `expected` comes from. */
   reference: StudentFn;
@@ -82,6 +88,8 @@ export interface GradeResult {
   path?: string;
   /** What the student's function threw on the counterexample. */
   error?: string;
+  /** The line of the student's source it threw from, when the stack tells. */
+  line?: number;
 }
 
 /** The seed every student's first run uses, so two students see the same counterexample. */
@@ -99,13 +107,34 @@ export class StudentError extends Error {
   }
 }
 
-function describeError(e: unknown): string {
+/** "TypeError: x is not a function", whatever was thrown. */
+export function describeError(e: unknown): string {
   if (e instanceof Error) return `${e.name}: ${e.message}`;
   try {
     return `threw ${String(e)}`;
   } catch {
     return 'threw a value that cannot be shown';
   }
+}
+
+/** Lines `new Function` and compile's prefix put before the student's first line ("function anonymous(", ") {", "use strict"). */
+const LINE_OFFSET = 3;
+
+/**
+ * The student's line in the first frame of a stack that is in code built by
+ * compile (V8: "<anonymous>:L:C" inside "eval at"; Firefox: "> Function:L:C").
+ */
+export function studentLine(error: unknown): number | undefined {
+  let stack = '';
+  try {
+    stack = typeof (error as Error)?.stack === 'string' ? (error as Error).stack! : '';
+  } catch {
+    return undefined;
+  }
+  const m = /(?:<anonymous>|> Function|Function code):(\d+)(?::\d+)?/.exec(stack);
+  if (!m) return undefined;
+  const line = Number(m[1]) - LINE_OFFSET;
+  return line >= 1 ? line : undefined;
 }
 
 /**
@@ -181,6 +210,7 @@ export function propertiesOf(exercise: Exercise): Property[] {
 interface Outcome {
   failure: Failure | null;
   error?: string;
+  line?: number;
 }
 
 /** One check on one input: a throw from anywhere is a failure, never a pass. */
@@ -191,7 +221,7 @@ function runCheck(property: Property, fn: StudentFn, input: unknown[]): Outcome 
     return { failure: property.check(f, clone(input)) };
   } catch (e) {
     if (e instanceof StudentError) {
-      return { failure: { expected: 'a value', actual: 'an error', message: `your function threw ${e.message}` }, error: e.message };
+      return { failure: { expected: 'a value', actual: 'an error', message: `your function threw ${e.message}` }, error: e.message, line: studentLine(e.thrown) };
     }
     return { failure: { expected: 'a value', actual: 'an error', message: `the check threw ${describeError(e)}` }, error: describeError(e) };
   }
@@ -239,6 +269,7 @@ export function grade(exercise: Exercise, fn: StudentFn, options: GradeOptions =
           seed: details.seed,
           path: details.counterexamplePath ?? undefined,
           error: outcome.error,
+          line: outcome.line,
         };
       }
     }

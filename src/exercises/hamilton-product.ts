@@ -60,6 +60,13 @@ export const exercise: Exercise = {
   lesson: 'quaternions',
   signature: { name: 'multiply', params: ['a', 'b'] },
   task: 'Return the Hamilton product a·b of the quaternions a and b (as a rotation: b first, then a).',
+  starter: `function multiply(a, b) {
+  // Quaternions are [x, y, z, w]: the vector part first, then the scalar.
+  const [ax, ay, az, aw] = a;
+  const [bx, by, bz, bw] = b;
+  return [0, 0, 0, aw * bw];
+}
+`,
   properties,
   reference,
 };

@@ -122,6 +122,13 @@ export const exercise: Exercise = {
   lesson: 'bvh',
   signature: { name: 'rayBox', params: ['origin', 'dir', 'min', 'max'] },
   task: 'Return the t ≥ 0 at which the ray origin + t·dir enters the closed box [min, max]: 0 when the origin is inside, Infinity when it misses.',
+  starter: `function rayBox(origin, dir, min, max) {
+  // Slabs: on each axis the ray is between the two planes for an interval of t.
+  let tNear = 0;
+  let tFar = Infinity;
+  return tNear;
+}
+`,
   properties,
   reference,
 };

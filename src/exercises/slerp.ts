@@ -83,6 +83,12 @@ export const exercise: Exercise = {
   lesson: 'slerp',
   signature: { name: 'slerp', params: ['a', 'b', 't'] },
   task: 'Return the spherical linear interpolation from the unit quaternion a to b at t, along the shorter arc.',
+  starter: `function slerp(a, b, t) {
+  // The angle between a and b comes from their dot product.
+  let d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+  return a.map((x, i) => (1 - t) * x + t * b[i]);
+}
+`,
   properties,
   reference,
 };

@@ -122,6 +122,13 @@ export const exercise: Exercise = {
   lesson: 'collisions',
   signature: { name: 'sweptSpherePlane', params: ['c0', 'c1', 'r', 'n', 'd'] },
   task: 'Return the first τ in [0, 1] at which the sphere of radius r moving from c0 to c1 touches the plane n·x = d (from either side): 0 if it touches at the start, Infinity if it never does in the step.',
+  starter: `function sweptSpherePlane(c0, c1, r, n, d) {
+  // The signed distance of the centre from the plane, at the start and at the end.
+  const s0 = n[0] * c0[0] + n[1] * c0[1] + n[2] * c0[2] - d;
+  const s1 = n[0] * c1[0] + n[1] * c1[1] + n[2] * c1[2] - d;
+  return Infinity;
+}
+`,
   properties,
   reference,
 };

@@ -32,6 +32,11 @@ export interface FigureParts<P> {
   gap?: number;
   /** Frees what is not in a view's scene. */
   dispose?(): void;
+  /**
+   * Draw with my code (see Scene.student): keep the student's values for the
+   * next draw, or forget them (null). The kit redraws after it.
+   */
+  student?(values: readonly unknown[] | null, label: string): void;
 }
 
 export interface FigureKit<P> {
@@ -125,6 +130,12 @@ export function figureScene<P>(ctx: SceneContext<P>, build: (kit: FigureKit<P>) 
     async prepare(renderer) {
       await Promise.all(parts.views.map((v) => renderer.compileAsync(v.scene, v.camera)));
     },
+    student: parts.student
+      ? (values, label) => {
+          parts.student!(values, label);
+          kit.redraw();
+        }
+      : undefined,
     dispose() {
       for (const v of parts.views) disposeObject(v.scene);
       parts.dispose?.();

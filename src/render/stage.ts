@@ -26,6 +26,12 @@ export interface Scene<P> {
   prepare?(renderer: WebGLRenderer): Promise<void>;
   /** Free every GPU resource and listener the scene created. */
   dispose(): void;
+  /**
+   * Draw with my code: the values of the student's function on the calls the
+   * lesson's exercise view asked for (undefined where a call threw), or null
+   * to draw only the reference again. `label` names the function.
+   */
+  student?(values: readonly unknown[] | null, label: string): void;
 }
 
 /** Per-figure renderer settings (a GPU pass chain wants its own targets, not the canvas's MSAA). */

@@ -122,6 +122,26 @@ export interface FigureDef<P> {
   compute?: ComputeDef<P>;
 }
 
+/**
+ * How a lesson's figure shows an exercise (src/exercises, by id): which
+ * figure, how a counterexample becomes that figure's parameters, and which
+ * calls of the student's function it draws (Draw with my code).
+ */
+export interface ExerciseView<P> {
+  figure: string;
+  /**
+   * The parameters that put a counterexample's case (the arguments, in the
+   * signature's order) in the figure, or a sentence saying why it cannot.
+   */
+  show?(input: readonly unknown[], params: Readonly<P>): Partial<P> | string;
+  /**
+   * The argument tuples whose results the figure draws with the student's
+   * function, for these parameters. The scene's `student(values)` gets the
+   * results in the same order (undefined where the call threw).
+   */
+  calls?(params: Readonly<P>): unknown[][];
+}
+
 export interface LessonDef<S extends Schema> {
   /** The folder name, which is also the URL slug. */
   id: string;
@@ -132,6 +152,8 @@ export interface LessonDef<S extends Schema> {
    */
   clock?: ClockDef<keyof S & string>;
   figures: Readonly<Record<string, FigureDef<ParamValues<S>>>>;
+  /** The lesson's exercises (the `::: exercise <id>` blocks of lesson.md), by id: how its figures show them. */
+  exercises?: Readonly<Record<string, ExerciseView<ParamValues<S>>>>;
 }
 
 /** Identity at run time; gives the lesson file full type inference. */

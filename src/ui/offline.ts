@@ -24,7 +24,8 @@ export function offlineWanted(protocol: string, search: string, dev: boolean): b
 /**
  * The site's one Trusted Types policy, named in the CSP's `trusted-types`
  * (src/build/pages.ts): the CSP requires Trusted Types for script sinks, and
- * the only one the site uses is serviceWorker.register.
+ * the site uses two, serviceWorker.register (sw.js) and new Worker (the
+ * exercise worker, see {@link exerciseWorkerUrl}).
  */
 export const TRUSTED_TYPES_POLICY = 'course-sw';
 
@@ -40,11 +41,24 @@ export interface TrustedTypesLike {
  */
 export function checkedWorkerUrl(input: string, root: URL, origin: string): string {
   const expected = new URL('sw.js', root);
-  if (expected.origin !== origin || input !== expected.href) throw new TypeError(`${TRUSTED_TYPES_POLICY}: not this course's service worker: ${input}`);
-  return input;
+  if (expected.origin === origin && input === expected.href) return input;
+  if (exerciseWorkers.has(input) && new URL(input).origin === origin) return input;
+  throw new TypeError(`${TRUSTED_TYPES_POLICY}: not one of this course's workers: ${input}`);
 }
 
-// One policy per page (a second createPolicy of the same name is refused by the CSP).
+/** The exercise worker's URL (the bundler's, from the page's own build), once the page has named it. */
+const exerciseWorkers = new Set<string>();
+
+/** The policy, made once per page (a second createPolicy of the same name is refused by the CSP). */
+function policyFor(tt: TrustedTypesLike, root: URL, origin: string) {
+  let policy = policies.get(tt);
+  if (!policy) {
+    policy = tt.createPolicy(TRUSTED_TYPES_POLICY, { createScriptURL: (input) => checkedWorkerUrl(input, root, origin) });
+    policies.set(tt, policy);
+  }
+  return policy;
+}
+
 const policies = new WeakMap<TrustedTypesLike, ReturnType<TrustedTypesLike['createPolicy']>>();
 
 /**
@@ -59,13 +73,24 @@ export function workerScriptUrl(
 ): string {
   const url = new URL('sw.js', root).href;
   if (!tt) return checkedWorkerUrl(url, root, origin);
-  let policy = policies.get(tt);
-  if (!policy) {
-    policy = tt.createPolicy(TRUSTED_TYPES_POLICY, { createScriptURL: (input) => checkedWorkerUrl(input, root, origin) });
-    policies.set(tt, policy);
-  }
   // register() takes a TrustedScriptURL where it takes a string.
-  return policy.createScriptURL(url) as string;
+  return policyFor(tt, root, origin).createScriptURL(url) as string;
+}
+
+/**
+ * The exercise worker's script URL as new Worker takes it: `href` is the
+ * bundle's own URL of src/exercises/worker.ts (resolved against the page);
+ * the policy accepts it and nothing else besides sw.js.
+ */
+export function exerciseWorkerUrl(
+  href: string,
+  root: URL,
+  origin: string,
+  tt: TrustedTypesLike | undefined = (globalThis as { trustedTypes?: TrustedTypesLike }).trustedTypes,
+): string {
+  exerciseWorkers.add(href);
+  if (!tt) return checkedWorkerUrl(href, root, origin);
+  return policyFor(tt, root, origin).createScriptURL(href) as string;
 }
 
 export function registerOffline(): void {

@@ -13,6 +13,7 @@ import { createPlot, type LivePlot } from './plots';
 import { editAnnouncement, inputDescription, touchHint } from './a11y';
 import { coerce, defaults, parseQuery, toQuery, type ParamValues, type Schema, unknownFigureNotice } from './params';
 import { enhanceQuestions } from './questions';
+import { mountExercises, type GradeHookResult } from './exercises';
 
 /** The URL is rewritten at most this often (also while a figure plays). */
 const URL_INTERVAL_MS = 250;
@@ -64,6 +65,8 @@ interface MountedFigure<P> {
   mounting: Promise<void> | null;
   /** Bumped on every unmount, so a slow async mount that finishes late is dropped. */
   generation: number;
+  /** Draw with my code: the student's values the scene draws (kept across a remount). */
+  student: { values: readonly unknown[]; label: string } | null;
 }
 
 export interface LessonHook {
@@ -88,6 +91,10 @@ export interface LessonHook {
   remount(): Promise<void>;
   /** Loses (true) or restores (false) the figures' WebGL context, as a GPU reset would. */
   loseContext(lose: boolean): void;
+  /** The page's exercises, in page order. */
+  exercises: { id: string; signature: string }[];
+  /** Grades a source text for exercise `id` exactly as Check my code would (the editor keeps what it holds). */
+  grade(id: string, source: string): Promise<GradeHookResult>;
   /**
    * What each figure's definition promises, for tests that must find it on the page (a missing
    * transport or compute box fails instead of skipping): the clock its transport drives, a
@@ -262,7 +269,7 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
       if (caption) side.append(caption);
       for (const src of root.querySelectorAll(':scope > .source-view')) side.append(src);
     }
-    figures.push({ id, def, root, stageHost, stage: null, scene: null, plots: [], readouts, compute, status, announcer, hint, describer, binding, used, view, near: false, onScreen: false, mounting: null, generation: 0 });
+    figures.push({ id, def, root, stageHost, stage: null, scene: null, plots: [], readouts, compute, status, announcer, hint, describer, binding, used, view, near: false, onScreen: false, mounting: null, generation: 0, student: null });
   }
 
   function transport(binding: ClockBinding, figureId: string): HTMLElement {
@@ -438,8 +445,10 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
     for (const c of controls.get(name) ?? []) c.set(value);
     scheduleUrl(source !== 'clock');
     refresh(name, isClockParam(name));
+    for (const l of changeListeners) l();
     return value;
   }
+  const changeListeners: (() => void)[] = [];
 
   const isClockParam = (name: string) => figures.some((f) => f.binding?.param === name) || lessonBinding?.param === name;
 
@@ -667,6 +676,7 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
       if (f.status.textContent === 'Loading the figure…') f.status.textContent = '';
       f.used.clear();
       scene.update(f.view, null);
+      if (f.student) scene.student?.(f.student.values, f.student.label);
       stage.setScene(scene as Scene<unknown>);
       stage.renderNow();
     })();
@@ -758,6 +768,27 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
   showActiveRows();
   for (const n of notices) notify(n.message);
   enhanceQuestions(main);
+  // Exercises stay in the lesson; an embed shows its one figure only.
+  const exercises = embed
+    ? { list: [], grade: () => Promise.resolve({ passed: false, checks: 0, error: 'An embedded figure has no exercises.' }) }
+    : mountExercises<P>({
+        lesson: lesson.id,
+        main,
+        views: lesson.exercises ?? {},
+        params: () => values,
+        setParams: (patch) => {
+          for (const [k, v] of Object.entries(patch)) setParam(k, v, 'hook');
+        },
+        reveal: (id) => reveal(id),
+        drawStudent(id, vals, label) {
+          const f = figures.find((g) => g.id === id);
+          if (!f) return;
+          f.student = vals ? { values: vals, label } : null;
+          f.scene?.student?.(vals, label);
+          f.stage?.invalidate();
+        },
+        onChange: (l) => changeListeners.push(l),
+      });
   makeWideMathFocusable(main);
   if (embed) postHeightToParent();
 
@@ -854,6 +885,8 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
       return { figures: out, stats: { ...stageStats }, playing: [...bindings].some((b) => b.clock.playing), webgl2, contexts: SharedGL.contexts() };
     },
     loseContext: (lose) => SharedGL.simulateLoss(lose),
+    exercises: exercises.list,
+    grade: (id, source) => exercises.grade(id, source),
     declared() {
       const out: Record<string, FigureDeclared> = {};
       for (const f of figures) {

@@ -42,8 +42,12 @@ export const progressKey = (root: string, lesson: string): string => `basic-anim
  */
 export const legacyProgressKey = (lesson: string): string => `basic-animation:progress:${lesson}`;
 
-/** A question's stable id as the build writes it (src/build/markdown.ts questionId). */
-const QUESTION_ID = /^[0-9a-f]{8}$/;
+/** A question's stable id as the build writes it (src/build/markdown.ts questionId), or an exercise's ("exercise:slerp"). */
+const QUESTION_ID = /^(?:[0-9a-f]{8}|exercise:[a-z0-9-]+)$/;
+
+/** The progress id of an exercise: kept beside the questions' answers, counted apart. */
+export const exerciseProgressId = (id: string): string => `exercise:${id}`;
+const isExercise = (id: string) => id.startsWith('exercise:');
 
 /** The site root's path for this page (from its manifest link), '/' when the page names none. */
 export function pageRoot(doc: Pick<Document, 'querySelector'> | undefined = typeof document === 'undefined' ? undefined : document): string {
@@ -125,13 +129,24 @@ export function clearProgress(storage: StorageLike | null, root: string, lesson:
   }
 }
 
-/** "2 of 5 questions answered, 1 right": the line a card or a lesson shows; '' when nothing is answered. Counts only the answers to `questions`. */
+/**
+ * "2 of 5 questions answered, 1 right; 1 of 1 exercise passed": the line a card or a lesson
+ * shows; '' when nothing is answered or passed. Counts only the answers to `questions`
+ * (question and exercise ids).
+ */
 export function progressText(progress: LessonProgress, questions: readonly string[]): string {
-  const kept = questions.filter((id) => progress[id]);
-  if (kept.length === 0) return '';
-  const right = kept.filter((id) => progress[id].right).length;
-  const n = questions.length;
-  return `${kept.length} of ${n} question${n === 1 ? '' : 's'} answered, ${right} right`;
+  const asked = questions.filter((id) => !isExercise(id));
+  const exercises = questions.filter(isExercise);
+  const kept = asked.filter((id) => progress[id]);
+  const passed = exercises.filter((id) => progress[id]?.right).length;
+  const parts: string[] = [];
+  if (kept.length > 0) {
+    const right = kept.filter((id) => progress[id].right).length;
+    const n = asked.length;
+    parts.push(`${kept.length} of ${n} question${n === 1 ? '' : 's'} answered, ${right} right`);
+  }
+  if (passed > 0) parts.push(`${passed} of ${exercises.length} exercise${exercises.length === 1 ? '' : 's'} passed`);
+  return parts.join('; ');
 }
 
 /** Home page: the progress line on each card (`[data-progress=<slug>]`, `data-questions` the ids), and the button that forgets every lesson's answers. */

@@ -4,7 +4,7 @@
  * and remembers the answers checked (progress.ts) so a reload shows them again.
  */
 import { parseNumber } from './params';
-import { browserStorage, clearProgress, loadProgress, pageRoot, progressText, saveAnswer, type StorageLike } from './progress';
+import { browserStorage, clearProgress, exerciseProgressId, loadProgress, pageRoot, progressText, saveAnswer, type StorageLike } from './progress';
 
 /**
  * `root` is the lesson's <main> (its data-lesson names the lesson whose answers are kept);
@@ -13,7 +13,10 @@ import { browserStorage, clearProgress, loadProgress, pageRoot, progressText, sa
 export function enhanceQuestions(root: ParentNode, storage: StorageLike | null = browserStorage(), site = pageRoot()): void {
   const lesson = (root as HTMLElement).dataset?.lesson;
   const all = [...root.querySelectorAll<HTMLElement>('section.question')];
-  const ids = all.map((q) => q.dataset.question ?? '').filter(Boolean);
+  const ids = [
+    ...all.map((q) => q.dataset.question ?? '').filter(Boolean),
+    ...[...root.querySelectorAll<HTMLElement>('section.exercise[data-exercise]')].map((e) => exerciseProgressId(e.dataset.exercise!)),
+  ];
   const stored = lesson ? loadProgress(storage, site, lesson, ids) : {};
   const line = root.querySelector<HTMLElement>('[data-lesson-progress]');
   const paintLine = () => {
@@ -103,4 +106,6 @@ export function enhanceQuestions(root: ParentNode, storage: StorageLike | null =
     }
   }
   paintLine();
+  // An exercise passed (exercises.ts) counts in the same line.
+  root.addEventListener('progresschange', paintLine);
 }

@@ -62,8 +62,15 @@ describe('lesson prose', () => {
       expect(() => renderLessonBody('::: figure a\nCaption.\n::: figure b\n:::\n:::', ctx)).toThrow(/^test\.md:3: "::: figure" opens inside/);
     });
     it('an unknown block type', () => {
-      expect(() => renderLessonBody('Intro.\n::: note\nA remark.\n:::\n', ctx)).toThrow(/^test\.md:2: unknown block type "::: note" \(figure or question\)/);
+      expect(() => renderLessonBody('Intro.\n::: note\nA remark.\n:::\n', ctx)).toThrow(/^test\.md:2: unknown block type "::: note" \(figure, question or exercise\)/);
       expect(() => renderLessonBody('::: figures x\n:::\n', ctx)).toThrow(/^test\.md:1: unknown block type "::: figures"/);
+    });
+    it('an exercise that src/exercises does not have, one given twice, and one without its solution', () => {
+      const ex = { ...ctx, exercise: (id: string) => (id === 'lerp' ? { name: 'lerp', params: ['a', 'b', 't'], task: 'Mix.', starter: 'function lerp(a, b, t) {}\n' } : undefined) };
+      expect(() => renderLessonBody('::: exercise nope\nsource: slerp.slerp\n:::\n', ex)).toThrow(/^test\.md:1: no exercise "nope"/);
+      expect(() => renderLessonBody('::: exercise lerp\n:::\n', ex)).toThrow(/^test\.md:1: an exercise needs "source: module.fn"/);
+      const twice = '::: exercise lerp\nsource: slerp.lerp\n:::\n\n::: exercise lerp\nsource: slerp.lerp\n:::\n';
+      expect(() => renderLessonBody(twice, ex)).toThrow(/^test\.md:5: exercise "lerp" appears twice/);
     });
     it('a ":::" that closes nothing', () => {
       expect(() => renderLessonBody('::: figure a\n:::\nText.\n:::\n', ctx)).toThrow(/^test\.md:4: ":::" closes no block/);
@@ -120,5 +127,27 @@ describe('MathML under a strict CSP', () => {
     expect(html).not.toMatch(/\sstyle="/);
     expect(html).toContain('class="tm-pl0 tm-pr"');
     expect(html).toContain('tm-depth0');
+  });
+});
+
+describe('an exercise block', () => {
+  const ex = { ...ctx, exercise: (id: string) => (id === 'slerp' ? { name: 'slerp', params: ['a', 'b', 't'], task: 'Return the slerp of *a* and b.', starter: 'function slerp(a, b, t) {\n  return a < b;\n}\n' } : undefined) };
+  const r = renderLessonBody('## Slerp\n\nText.\n\n::: exercise slerp\nMore of the task, with $t$.\nsource: slerp.slerp\n:::\n\n## Next\n', ex);
+
+  it('shows the task, the signature and the starter as text, and the solution hidden', () => {
+    expect(r.exercises).toEqual(['slerp']);
+    expect(r.html).toContain('<section class="exercise" id="exercise-slerp" data-exercise="slerp" data-name="slerp" data-params="a, b, t"');
+    expect(r.html).toContain('Exercise: write <code>slerp(a, b, t)</code>');
+    expect(r.html).toContain('<p class="exercise-task">Return the slerp of <em>a</em> and b.</p>');
+    expect(r.html).toContain('<math');
+    // The starter is escaped text, not markup.
+    expect(r.html).toContain('<pre class="exercise-starter"><code class="language-js">function slerp(a, b, t) {\n  return a &lt; b;\n}</code></pre>');
+    expect(r.html).toMatch(/<details class="source-view exercise-solution" hidden><summary>A solution: the course’s <code>slerp<\/code>/);
+    expect(r.html).toContain('Checking your code needs JavaScript');
+  });
+
+  it('is in the table of contents, between the sections around it', () => {
+    expect(r.headings.map((h) => h.id)).toEqual(['slerp', 'exercise-write-slerp-a-b-t', 'next']);
+    expect(r.html).toContain('aria-labelledby="exercise-write-slerp-a-b-t"');
   });
 });

@@ -8,6 +8,7 @@ import {
   pageRoot,
   progressKey,
   progressText,
+  exerciseProgressId,
   saveAnswer,
   type StorageLike,
 } from '../../src/ui/progress';
@@ -102,6 +103,17 @@ describe('progress in localStorage', () => {
     // a question removed from the lesson since is left out: never "3 of 2"
     expect(progressText({ [A]: { right: true, value: '' }, [B]: { right: false, value: '' }, [C]: { right: true, value: '' } }, [A, B])).toBe('2 of 2 questions answered, 1 right');
     expect(progressText({ [C]: { right: true, value: '' } }, [A, B])).toBe('');
+  });
+  it('counts a passed exercise beside the answers, and keeps it like an answer', () => {
+    const X = exerciseProgressId('slerp');
+    const passed = { right: true, value: 'passed' };
+    expect(progressText({ [X]: passed }, [A, B, X])).toBe('1 of 1 exercise passed');
+    expect(progressText({ [A]: { right: true, value: '0' }, [X]: passed }, [A, B, X])).toBe('1 of 2 questions answered, 1 right; 1 of 1 exercise passed');
+    const s = memory();
+    expect(saveAnswer(s, ROOT, 'a', [A, X], X, passed)).toBe(true);
+    expect(loadProgress(s, ROOT, 'a', [A, X])).toEqual({ [X]: passed });
+    // an exercise the lesson no longer has is dropped, like a question
+    expect(loadProgress(s, ROOT, 'a', [A])).toEqual({});
   });
 });
 
