@@ -5,6 +5,7 @@
  * about overflow. Edge cases are mixed in by each exercise as constants.
  */
 import fc from 'fast-check';
+import { fromRotationTranslation } from '../core/mat4';
 
 const snap = (x: number) => (Math.abs(x) < 1e-6 ? 0 : x);
 
@@ -67,3 +68,31 @@ export function paramInside(): fc.Arbitrary<number> {
 }
 
 export { normalized };
+
+const STEPS = 2 ** 30;
+
+/**
+ * A double spread evenly over [lo, hi], shrinking to the middle. Unlike
+ * {@link between} around 0: fc.double spreads over the representable
+ * doubles, so most of those it draws from a range around 0 are tiny.
+ */
+export function evenly(lo: number, hi: number): fc.Arbitrary<number> {
+  const mid = (lo + hi) / 2;
+  const half = (hi - lo) / 2;
+  return fc.integer({ min: -STEPS, max: STEPS }).map((k) => (k === STEPS ? hi : k === -STEPS ? lo : mid + (half * k) / STEPS));
+}
+
+/**
+ * A rigid 4×4 matrix T(t)·R, column-major (16 numbers): R the rotation of a
+ * quaternion of whole components in [−9, 9], normalized (from a plain half
+ * turn such as [1, 0, 0, 0] to any axis), t with coordinates in quarters of
+ * [−r, r]. Whole numbers are cheap to draw and shrink to a short case.
+ */
+export function rigidMat4(r = 2): fc.Arbitrary<number[]> {
+  const rotation = fc
+    .array(fc.integer({ min: -9, max: 9 }), { minLength: 4, maxLength: 4 })
+    .filter((q) => q.some((x) => x !== 0))
+    .map(normalized);
+  const t = fc.array(fc.integer({ min: -4 * r, max: 4 * r }).map((k) => k / 4), { minLength: 3, maxLength: 3 });
+  return fc.tuple(rotation, t).map(([q, v]) => fromRotationTranslation(new Array<number>(16).fill(0), q, v) as number[]);
+}

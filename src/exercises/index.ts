@@ -1,11 +1,27 @@
 /** The exercises with fixed ids (issue 19), in the order of the course. */
 import { exercise as deCasteljau } from './de-casteljau';
+import { exercise as eulerToMatrix } from './euler-to-matrix';
 import { exercise as hamiltonProduct } from './hamilton-product';
 import { exercise as slerp } from './slerp';
 import { exercise as sweptSpherePlane } from './swept-sphere-plane';
 import { exercise as rayBox } from './ray-box';
+import { exercise as forwardKinematics } from './forward-kinematics';
+import { exercise as linearBlendSkinning } from './linear-blend-skinning';
 import { exercise as blendDualQuaternions } from './blend-dual-quaternions';
+import { exercise as shutterInverseCdf } from './shutter-inverse-cdf';
 import { exercise as clipToBox } from './clip-to-box';
 import type { Exercise } from './grader';
 
-export const exercises: readonly Exercise[] = [deCasteljau, hamiltonProduct, slerp, sweptSpherePlane, rayBox, blendDualQuaternions, clipToBox];
+export const exercises: readonly Exercise[] = [
+  deCasteljau,
+  eulerToMatrix,
+  hamiltonProduct,
+  slerp,
+  sweptSpherePlane,
+  rayBox,
+  forwardKinematics,
+  linearBlendSkinning,
+  blendDualQuaternions,
+  shutterInverseCdf,
+  clipToBox,
+];

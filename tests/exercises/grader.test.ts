@@ -11,14 +11,18 @@ import { exercises } from '../../src/exercises/index';
 import { exercise as slerp, reference as slerpRef } from '../../src/exercises/slerp';
 
 describe('the exercises with fixed ids (issue 19)', () => {
-  it('are the seven of the table, with their signatures', () => {
+  it('are the eleven of the table, with their signatures, in course order', () => {
     expect(exercises.map((e) => `${e.lesson}: ${e.id} ${e.signature.name}(${e.signature.params.join(', ')})`)).toEqual([
       'interpolation: de-casteljau deCasteljau(points, t)',
+      'gimbal-lock: euler-to-matrix eulerToMatrix(angles, sequence)',
       'quaternions: hamilton-product multiply(a, b)',
       'slerp: slerp slerp(a, b, t)',
       'collisions: swept-sphere-plane sweptSpherePlane(c0, c1, r, n, d)',
       'bvh: ray-box rayBox(origin, dir, min, max)',
+      'skeleton: forward-kinematics forwardKinematics(parents, local)',
+      'skinning: linear-blend-skinning skinVertex(rest, boneMatrices, joints, weights)',
       'lbs-vs-dqs: blend-dual-quaternions blendDualQuaternions(dqs, weights)',
+      'motion-blur: shutter-inverse-cdf shutterSample(open, close, xi)',
       'taa: clip-to-box clipToBox(h, lo, hi)',
     ]);
   });
@@ -137,5 +141,5 @@ describe('a full check (200 inputs per property) of the reference', () => {
       expect(median).toBeLessThan(2000);
     }
     console.log(rows.join('\n'));
-  }, 60_000); // 21 full checks: 2 to 4 s on the shared 2-core machine, near vitest's default 5 s under load
+  }, 60_000); // 33 full checks: about 2 to 3 s on the shared 2-core machine, more under load, past vitest's default 5 s
 });
