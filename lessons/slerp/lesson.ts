@@ -2,15 +2,15 @@
  * Slerp: the wiring of the three figures (the schema, every control, its
  * range and default, is params.ts). The math is in src/core/slerp.ts and src/core/quaternion.ts.
  */
-import { dot } from '../../src/core/quaternion';
+import { conjugate, dot, multiply, toAxisAngle } from '../../src/core/quaternion';
 import { angleTurned, angularSpeed, angularVelocityAt, slerpBranch, slerpOmega, type InterpolationMethod } from '../../src/core/slerp';
 import { css } from '../../src/render/theme';
 import { DEG } from '../../src/core/angles';
 import { formatNumber } from '../../src/ui/format';
 import { defineLesson, plotOverTime, type PlotSeries } from '../../src/ui/lesson';
-import { BRANCH_TEXT, CURVE_COLOR, CURVE_NAME, CURVES, deg, endpoints, KEY_COUNT, keyCurve, METHOD_COLOR, quatNormAt } from './model';
-import { params, type Params } from './params';
-import { createArcScene } from './scene-arc';
+import { BRANCH_TEXT, startOrientation, CURVE_COLOR, CURVE_NAME, CURVES, deg, endpoints, KEY_COUNT, keyCurve, METHOD_COLOR, quatNormAt } from './model';
+import { params, START_OPTIONS, type Params } from './params';
+import { createArcScene, slerpCalls } from './scene-arc';
 import { createCompareScene } from './scene-compare';
 import { createCoverScene } from './scene-cover';
 import { createKeysScene } from './scene-keys';
@@ -193,6 +193,28 @@ export default defineLesson({
           { label: `squad: jump in ω at key ${near}`, value: `${deg(jumpAt(keys, controls, 'squad', near) * DEG, 1)}/unit` },
         ];
       },
+    },
+  },
+  exercises: {
+    slerp: {
+      figure: 'arc',
+      /** The figure's keys are q₀ (one of its three starts) and q₁ = r·q₀: a case shows when its a is one of those starts, up to sign. */
+      show(input) {
+        const [a, b, t] = input as [number[], number[], number];
+        const q0 = new Float64Array(4);
+        const start = (Object.keys(START_OPTIONS) as (keyof typeof START_OPTIONS)[]).find((k) => Math.abs(dot(startOrientation(q0, k), a)) > 1 - 1e-9);
+        if (!start) return 'The figure’s first key is the identity, a quarter turn about y or a half turn about x, and this case’s a is none of them; Draw with my code shows your slerp on the figure’s own keys.';
+        startOrientation(q0, start);
+        // Keep a's sign: q₀ = ±a, so that b's side of the arc is the case's.
+        const sign = dot(q0, a) < 0 ? -1 : 1;
+        const r = multiply(new Float64Array(4), b.map((x) => sign * x), conjugate(new Float64Array(4), q0));
+        const axis = new Float64Array(3);
+        const angle = toAxisAngle(axis, r) / DEG;
+        const az = Math.atan2(axis[0], axis[2]) / DEG;
+        const el = Math.asin(Math.max(-1, Math.min(1, axis[1]))) / DEG;
+        return { start, angle: Math.round(angle * 10) / 10, axisAz: Math.round(az), axisEl: Math.round(el), t, shortestPath: true, showSlerp: true };
+      },
+      calls: slerpCalls,
     },
   },
 });

@@ -41,6 +41,22 @@ const LEGEND_WIDE_PX = 230;
 
 const shown = (p: Params, m: InterpolationMethod) => (m === 'lerp' ? p.showLerp : m === 'nlerp' ? p.showNlerp : p.showSlerp);
 
+/**
+ * Draw with my code: the student's slerp(q₀, q₁, t) at the arc's samples of t
+ * and at the figure's t (the scene's student() gets the values in this order).
+ */
+export function slerpCalls(p: Params): unknown[][] {
+  const q0 = new Float64Array(4);
+  const q1 = new Float64Array(4);
+  endpoints(q0, q1, p);
+  const a = [...q0];
+  const b = [...q1];
+  const calls: unknown[][] = [];
+  for (let i = 0; i < ARC; i++) calls.push([a, b, i / (ARC - 1)]);
+  calls.push([a, b, p.t]);
+  return calls;
+}
+
 export function createArcScene(ctx: SceneContext<Params>) {
   return figureScene(ctx, (kit) => {
     // ---- the 4D plane
@@ -63,6 +79,14 @@ export function createArcScene(ctx: SceneContext<Params>) {
     const current = new Discs(3, palette.ink, 8, 0.3);
     const legend = new Discs(3, palette.ink, 6, 0.3);
     const legendHole = new Discs(1, palette.background, 3.6, 0.31);
+    // Draw with my code: the student's slerp at the arc's samples and at t, in purple over the faint reference.
+    const mine = new Stroke(ARC, palette.purple, 3, 0.05);
+    const mineNow = new Discs(1, palette.purple, 8, 0.32);
+    mine.mesh.visible = false;
+    mineNow.count = 0;
+    let student: readonly unknown[] | null = null;
+    let studentLabel = '';
+    plane.scene.add(mine.mesh, mineNow.mesh);
     plane.scene.add(
       ...[circle, radius0, radiusB, wedge, ...rays, ray, arc, chord].map((s) => s.mesh),
       ...[lerpDots, slerpDots, slerpHoles, nlerpDots, ends, current, legend, legendHole].map((d) => d.mesh),
@@ -102,9 +126,21 @@ export function createArcScene(ctx: SceneContext<Params>) {
       return out;
     };
 
+    const mineXY = new Float64Array(2 * ARC);
+    /** The student's value as a quaternion in `q`, or false when it is not 4 finite numbers. */
+    const studentQuat = (v: unknown) => {
+      if (!Array.isArray(v) || v.length !== 4 || !v.every((x) => typeof x === 'number' && Number.isFinite(x))) return false;
+      for (let i = 0; i < 4; i++) q[i] = v[i] as number;
+      return true;
+    };
+
     return {
       views: [plane, ...objectViews],
       gap: palette.grid,
+      student(values, label) {
+        student = values;
+        studentLabel = label;
+      },
       layout(w, h) {
         const s = split(whole(w, h), w >= 1.3 * h ? 0.58 : 0.6, 1.3, 1);
         plane.layout(s.first.x, s.first.y, s.first.width, s.first.height);
@@ -171,6 +207,27 @@ export function createArcScene(ctx: SceneContext<Params>) {
         ray.segment(0, 0, now.nlerp[0], now.nlerp[1], upp);
         ray.mesh.visible = p.showNlerp;
 
+        // The student's slerp (values of slerpCalls: ARC samples of t, then t), projected into the plane.
+        arc.setColor(student ? palette.faintBlue : palette.blue);
+        let nMine = 0;
+        if (student) {
+          for (let i = 0; i < ARC; i++) {
+            if (!studentQuat(student[i])) continue;
+            arcPlaneCoords(c, q0, b, q);
+            mineXY[2 * nMine] = c[0];
+            mineXY[2 * nMine + 1] = c[1];
+            nMine++;
+          }
+        }
+        mine.mesh.visible = nMine > 1;
+        if (nMine > 1) mine.set(mineXY, nMine, upp);
+        mineNow.count = 0;
+        if (student && studentQuat(student[ARC])) {
+          arcPlaneCoords(c, q0, b, q);
+          mineNow.place(0, c[0], c[1], upp);
+          mineNow.count = 1;
+        }
+
         // ---- the objects
         axisOf(n, p);
         for (const o of objects) {
@@ -208,6 +265,10 @@ export function createArcScene(ctx: SceneContext<Params>) {
         }
         legend.count = 3;
         legendHole.count = 1;
+        if (student) {
+          const ly = ly0 + LEGEND_ROW_PX * LEGEND.length;
+          labels.add(nMine > 1 ? `purple: your ${studentLabel}` : `your ${studentLabel}: no quaternions to draw`, lx + 10, ly - 7);
+        }
         for (const o of objects) {
           const x = o.view.x + STRIP_PX + 6, y = o.view.y + 6;
           if (!shown(p, o.method)) {

@@ -777,7 +777,9 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
         views: lesson.exercises ?? {},
         params: () => values,
         setParams: (patch) => {
-          for (const [k, v] of Object.entries(patch)) setParam(k, v, 'hook');
+          // A counterexample is one moment: the clock that would move it on stops.
+          for (const b of bindings) if (b.param in patch && b.clock.playing) b.clock.pause();
+          for (const [k, v] of Object.entries(patch)) setParam(k, v, 'scene');
         },
         reveal: (id) => reveal(id),
         drawStudent(id, vals, label) {

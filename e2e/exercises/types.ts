@@ -1,0 +1,14 @@
+/**
+ * What the exercise e2e suite types into each exercise, and what the unit
+ * tests grade in Node first (tests/exercises/sources.test.ts): a correct
+ * answer written as a student would (differently from src/core's), and one
+ * plausible wrong one.
+ */
+export interface ExerciseSources {
+  id: string;
+  lesson: string;
+  /** Passes: TypeScript or JavaScript, defining the function by its name. */
+  answer: string;
+  /** Fails with a counterexample that "Show in the figure" can show. */
+  wrong: { mistake: string; source: string };
+}
