@@ -76,6 +76,8 @@ export function createEditor(host: HTMLElement, doc: string, options: EditorOpti
         // Tab indents; Escape then Tab leaves the editor (CodeMirror's tab focus mode), said in the hint.
         keymap.of([...defaultKeymap, ...historyKeymap, indentWithTab]),
         EditorState.tabSize.of(2),
+        // Long lines wrap: nothing scrolls sideways on a phone (and a scroll box would need its own tab stop).
+        EditorView.lineWrapping,
         theme,
         EditorView.contentAttributes.of({
           'aria-label': options.label,

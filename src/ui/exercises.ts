@@ -45,7 +45,8 @@ export interface ExerciseHost<P> {
 }
 
 export interface ExercisesApi {
-  list: { id: string; signature: string }[];
+  /** `figure`: the figure that shows the exercise (Show in the figure, Draw with my code), if any. */
+  list: { id: string; signature: string; figure: string | null }[];
   grade(id: string, source: string): Promise<GradeHookResult>;
 }
 
@@ -486,7 +487,7 @@ export function mountExercises<P>(host: ExerciseHost<P>): ExercisesApi {
   }
 
   return {
-    list: sections.map((s) => ({ id: s.dataset.exercise!, signature: `${s.dataset.name}(${s.dataset.params ?? ''})` })),
+    list: sections.map((s) => ({ id: s.dataset.exercise!, signature: `${s.dataset.name}(${s.dataset.params ?? ''})`, figure: host.views[s.dataset.exercise!]?.figure ?? null })),
     grade: (id, source) => {
       if (!sections.some((s) => s.dataset.exercise === id)) return Promise.resolve({ passed: false, checks: 0, error: `This lesson has no exercise "${id}".` });
       return getChecker().grade(id, source);

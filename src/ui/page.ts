@@ -91,8 +91,8 @@ export interface LessonHook {
   remount(): Promise<void>;
   /** Loses (true) or restores (false) the figures' WebGL context, as a GPU reset would. */
   loseContext(lose: boolean): void;
-  /** The page's exercises, in page order. */
-  exercises: { id: string; signature: string }[];
+  /** The page's exercises, in page order, each with the figure that shows it (if any). */
+  exercises: { id: string; signature: string; figure: string | null }[];
   /** Grades a source text for exercise `id` exactly as Check my code would (the editor keeps what it holds). */
   grade(id: string, source: string): Promise<GradeHookResult>;
   /**
