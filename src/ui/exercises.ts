@@ -261,7 +261,8 @@ export function mountExercises<P>(host: ExerciseHost<P>): ExercisesApi {
     const app = el('div', { class: 'exercise-app' });
     const open = el('button', { type: 'button', class: 'exercise-open', 'aria-expanded': 'false' });
     const setOpenLabel = () => {
-      open.textContent = readCode(storage, key) !== null ? `Go on with your ${name}` : `Write ${name} yourself`;
+      if (open.getAttribute('aria-expanded') === 'true') open.textContent = 'Hide the editor';
+      else open.textContent = readCode(storage, key) !== null ? `Go on with your ${name}` : `Write ${name} yourself`;
     };
     setOpenLabel();
     const work = el('div', { class: 'exercise-work', id: `exercise-${id}-work`, hidden: '' });
@@ -314,11 +315,8 @@ export function mountExercises<P>(host: ExerciseHost<P>): ExercisesApi {
       const opening = work.hidden;
       work.hidden = !opening;
       open.setAttribute('aria-expanded', String(opening));
-      if (!opening) {
-        setOpenLabel();
-        return;
-      }
-      open.textContent = 'Hide the editor';
+      setOpenLabel();
+      if (!opening) return;
       getChecker().warm();
       result.textContent = editor ? '' : 'Loading the editor…';
       const e = await loadEditor();
