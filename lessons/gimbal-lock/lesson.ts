@@ -3,12 +3,13 @@
  * is params.ts). The math is in
  * src/core/euler.ts (and quaternion.ts, slerp.ts for the comparison).
  */
-import { degreesOfFreedom, eulerToQuat, lockedAxisPair, type EulerSequence } from '../../src/core/euler';
+import { degreesOfFreedom, eulerToQuat, isEulerSequence, lockedAxisPair, type EulerSequence } from '../../src/core/euler';
 import { DEG } from '../../src/core/angles';
 import { angleBetween, toAxisAngle } from '../../src/core/quaternion';
 import { css } from '../../src/render/theme';
-import { formatAngle, formatTuple } from '../../src/ui/format';
+import { formatAngle, formatDegrees, formatTuple } from '../../src/ui/format';
 import { defineLesson, plotOverTime } from '../../src/ui/lesson';
+import { snapToStep } from '../../src/ui/params';
 import {
   angleSlotOfRing,
   appliedAngles,
@@ -75,6 +76,25 @@ function angularSpeeds(p: P): { euler: Float64Array; slerp: Float64Array } {
     }
   }
   return out;
+}
+
+/**
+ * The gimbal figure for a euler-to-matrix case: its sequence and its three
+ * angles, when they are whole degrees within the sliders (δ at 0, so the
+ * rings turn by exactly those angles), or why not.
+ */
+function showEuler(input: readonly unknown[]): Partial<P> | string {
+  const [angles, seq] = input as [number[], string];
+  if (!isEulerSequence(seq)) return `The figure offers the twelve sequences, and ${JSON.stringify(seq)} is none of them.`;
+  const specs = [params.a1, params.a2, params.a3];
+  const deg = angles.map((a) => a / DEG);
+  const fits = deg.map((d, i) => Math.abs(snapToStep(d, specs[i].min, specs[i].max, specs[i].step) - d) < 1e-6);
+  if (fits.every(Boolean)) {
+    const [a1, a2, a3] = deg.map((d, i) => snapToStep(d, specs[i].min, specs[i].max, specs[i].step));
+    return { seq, a1, a2, a3, comp: 0 };
+  }
+  const shown = deg.map((d) => formatDegrees(d, 2)).join(', ');
+  return `The figure’s angles are whole degrees, from −180° to 180° (the middle one from −90° to 90°), and this case’s are ${shown}: compare the matrices above instead.`;
 }
 
 export default defineLesson({
@@ -179,5 +199,8 @@ export default defineLesson({
         ];
       },
     },
+  },
+  exercises: {
+    'euler-to-matrix': { figure: 'gimbal', show: showEuler },
   },
 });

@@ -7,6 +7,7 @@ import { DEG } from '../../src/core/angles';
 import { css, palette } from '../../src/render/theme';
 import { formatNumber as fmt, formatTuple } from '../../src/ui/format';
 import { defineLesson, plotOverTime } from '../../src/ui/lesson';
+import { snapToStep } from '../../src/ui/params';
 import {
   activeControlRows,
   ArcLength,
@@ -24,7 +25,7 @@ import {
 import { MAX_DEGREE, params, type Params } from './params';
 import { createArmScene } from './scene-arm';
 import { createArcLengthScene } from './scene-arclength';
-import { createBezierScene } from './scene-bezier';
+import { createBezierScene, deCasteljauCalls } from './scene-bezier';
 import { createKeyframeScene } from './scene-keyframes';
 import { createPiecewiseScene } from './scene-piecewise';
 
@@ -84,6 +85,32 @@ function rateOf(v: Float64Array): Float64Array {
     r[i] = (v[b] - v[a]) / ((b - a) * h);
   }
   return r;
+}
+
+/** x on the grid of a range [min, max] with this step (a value the control keeps as it is). */
+const onGrid = (x: number, min: number, max: number, step: number) => Math.abs(snapToStep(x, min, max, step) - x) < 1e-9;
+
+/**
+ * The bezier figure's parameters for a de-casteljau case: its control points
+ * as the figure's P0 … end (a 1D curve on the x axis, further coordinates 0),
+ * or why the figure cannot hold them.
+ */
+function showCurve(input: readonly unknown[], p: P): Partial<P> | string {
+  const [points, t] = input as [number[][], number];
+  const n = points.length - 1;
+  if (n < 1 || n > MAX_DEGREE) return `The figure draws degrees 1 to ${MAX_DEGREE}, and this curve has ${points.length} points.`;
+  const { ctrl, t: tSpec } = params;
+  if (!points.every((q) => q.slice(2).every((c) => c === 0))) return 'The figure is a plane, and this case’s points have a third or fourth coordinate other than 0.';
+  const xy = points.map((q) => [q[0], q.length > 1 ? q[1] : 0]);
+  if (!xy.every((q) => q.every((c, d) => onGrid(c, ctrl.min[d], ctrl.max[d], ctrl.step)))) {
+    return `The figure’s control points lie in [−1, 1] in steps of ${ctrl.step}, and this case’s do not: compare the points above instead.`;
+  }
+  if (!onGrid(t, tSpec.min, tSpec.max, tSpec.step)) return `The figure’s t moves in steps of ${tSpec.step}, and this case’s t = ${t} is between two of them.`;
+  // The figure's end is always the last row of its list, whatever the degree.
+  const rows = p.ctrl.map((r) => [...r]);
+  for (let i = 0; i < n; i++) rows[i] = xy[i];
+  rows[rows.length - 1] = xy[n];
+  return { degree: n, ctrl: rows, t, construction: true };
 }
 
 function curvePath(p: P, constantSpeed: boolean) {
@@ -327,5 +354,8 @@ export default defineLesson({
         return [{ label: 'arm length now', value: fmt(len), emphasis: len < 0.98 }];
       },
     },
+  },
+  exercises: {
+    'de-casteljau': { figure: 'bezier', show: showCurve, calls: deCasteljauCalls },
   },
 });

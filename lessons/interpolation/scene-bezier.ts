@@ -24,6 +24,28 @@ const CURVE_SAMPLES = 160;
 const LEVEL_COLORS = [palette.muted, palette.green, palette.purple, palette.sky, palette.orange, palette.green];
 const VELOCITY_SCALE = 0.25;
 
+/**
+ * Draw with my code: the student's deCasteljau(points, t) at the curve's
+ * samples of t and at the figure's t (the scene's student() gets the values
+ * in this order), points as an array of [x, y] rows.
+ */
+export function deCasteljauCalls(p: P): unknown[][] {
+  const used = controlPoints(p, new Float64Array(2 * (MAX_DEGREE + 1)));
+  const points = Array.from({ length: used.length / 2 }, (_, i) => [used[2 * i], used[2 * i + 1]]);
+  const calls: unknown[][] = [];
+  for (let k = 0; k < CURVE_SAMPLES; k++) calls.push([points, k / (CURVE_SAMPLES - 1)]);
+  calls.push([points, p.t]);
+  return calls;
+}
+
+/** The student's value as a 2D point in `out`, or false when it is not two finite numbers. */
+function studentPoint(out: Float64Array, v: unknown): boolean {
+  if (!Array.isArray(v) || v.length !== 2 || !v.every((x) => typeof x === 'number' && Number.isFinite(x))) return false;
+  out[0] = v[0] as number;
+  out[1] = v[1] as number;
+  return true;
+}
+
 export function createBezierScene(ctx: SceneContext<P>) {
   return figureScene(ctx, ({ stage, labels, setParams }) => {
     const view = new View2D(-1.1, 1.1, -1.1, 1.1, palette.background);
@@ -35,12 +57,21 @@ export function createBezierScene(ctx: SceneContext<P>) {
     const point = new Discs(1, palette.vermillion, 9, 0.4);
     const arrow = new Stroke(2, palette.vermillion, 2.5, 0.3);
     const head = new Stroke(3, palette.vermillion, 2.5, 0.3);
-    view.scene.add(polygon.mesh, curve.mesh, levelDots.mesh, ctrlDots.mesh, point.mesh, arrow.mesh, head.mesh);
+    // Draw with my code: the student's curve and B(t) in purple, over the reference drawn faint.
+    const mine = new Stroke(CURVE_SAMPLES, palette.purple, 3, 0.1);
+    const mineNow = new Discs(1, palette.purple, 8, 0.45);
+    mine.mesh.visible = false;
+    mineNow.count = 0;
+    let student: readonly unknown[] | null = null;
+    let studentLabel = '';
+    view.scene.add(polygon.mesh, curve.mesh, levelDots.mesh, ctrlDots.mesh, point.mesh, arrow.mesh, head.mesh, mine.mesh, mineNow.mesh);
     for (const l of levels) view.scene.add(l.mesh);
 
     const pts = new Float64Array(2 * (MAX_DEGREE + 1));
     const levelBuf = new Float64Array(deCasteljauLevelsLength(MAX_DEGREE, 2));
     const curveXY = new Float64Array(2 * CURVE_SAMPLES);
+    const mineXY = new Float64Array(2 * CURVE_SAMPLES);
+    const m = new Float64Array(2);
     const b = new Float64Array(2);
     const v = new Float64Array(2);
     const a = new Float64Array(6);
@@ -66,6 +97,10 @@ export function createBezierScene(ctx: SceneContext<P>) {
     return {
       views: [view],
       layout: fillCanvas(view),
+      student(values, label) {
+        student = values;
+        studentLabel = label;
+      },
       draw(p) {
         const upp = view.unitsPerPixel;
         ctrl = p.ctrl;
@@ -78,6 +113,22 @@ export function createBezierScene(ctx: SceneContext<P>) {
         }
         ctrlDots.count = n + 1;
         curve.set(sampleCurve(curveXY, used, CURVE_SAMPLES), CURVE_SAMPLES, upp);
+        // The student's curve (values of deCasteljauCalls: CURVE_SAMPLES samples of t, then t).
+        curve.setColor(student ? palette.faintBlue : palette.blue);
+        let nMine = 0;
+        if (student) {
+          for (let k = 0; k < CURVE_SAMPLES; k++) {
+            if (!studentPoint(m, student[k])) continue;
+            mineXY[2 * nMine] = m[0];
+            mineXY[2 * nMine + 1] = m[1];
+            nMine++;
+          }
+        }
+        mine.mesh.visible = nMine > 1;
+        if (nMine > 1) mine.set(mineXY, nMine, upp);
+        const mineAtT = student !== null && studentPoint(m, student[CURVE_SAMPLES]);
+        if (mineAtT) mineNow.place(0, m[0], m[1], upp);
+        mineNow.count = mineAtT ? 1 : 0;
         // The construction: level l has n + 1 − l points, each a lerp of two above.
         deCasteljauLevelsInto(levelBuf, used, 2, p.t);
         let dots = 0;
@@ -111,6 +162,7 @@ export function createBezierScene(ctx: SceneContext<P>) {
         for (let i = 0; i <= n; i++) labels.at(view, i === 0 ? 'P0 start' : i === n ? `P${n} end` : `P${i}`, used[2 * i], used[2 * i + 1], 0, 10, -20);
         labels.at(view, `B(${formatNumber(p.t)})`, b[0], b[1], 0, 12, 6, 'title');
         if (len > 1e-9) labels.at(view, 'velocity B′(t) × ¼', ex, ey, 0, 8, -8, 'muted');
+        if (student) labels.add(nMine > 1 ? `purple: your ${studentLabel}` : `your ${studentLabel}: no 2D points to draw`, view.x + 10, view.y + 10);
       },
     };
   });

@@ -4,9 +4,11 @@
 import { angleBetween, fromAxisAngle, inverse, multiply, norm, rotatePoint, rotationTerms } from '../../src/core/quaternion';
 import { DEG } from '../../src/core/angles';
 import { defineLesson } from '../../src/ui/lesson';
+import { snapToStep } from '../../src/ui/params';
 import { formatNumber } from '../../src/ui/format';
 import { css, palette } from '../../src/render/theme';
 import {
+  AXES,
   axisAngleQuat,
   axisFromAngles,
   COMPONENT_NAMES,
@@ -21,7 +23,7 @@ import {
   sandwich,
   vec,
 } from './model';
-import { params, SPIN_SECONDS, type Params } from './params';
+import { AXIS_LABELS, params, SPIN_SECONDS, type Params } from './params';
 import './quaternions.css';
 import { createComposeScene } from './scene-compose';
 import { createConvertScene } from './scene-convert';
@@ -53,6 +55,53 @@ const buf = {
   both: new Float64Array(4),
 };
 
+/** A quaternion as the product figure builds one: length · (axis, angle), or null when it is not one. */
+interface FigureQuat {
+  axis: string;
+  angle: number;
+  length: number;
+}
+
+/**
+ * q as the product figure's q1 (any length its slider offers) or q2 (unit):
+ * an axis of the list and a whole number of degrees in [0°, 360°], exact up
+ * to round-off, or null. A q with no vector part keeps the figure's axis.
+ */
+function asFigureQuat(q: readonly number[], withLength: boolean, axisNow: string): FigureQuat | null {
+  if (!Array.isArray(q) || q.length !== 4 || !q.every(Number.isFinite)) return null;
+  const L = Math.hypot(q[0], q[1], q[2], q[3]);
+  const spec = params.q1Length;
+  const length = withLength ? snapToStep(L, spec.min, spec.max, spec.step) : 1;
+  if (Math.abs(length - L) > 1e-9) return null;
+  const v = Math.hypot(q[0], q[1], q[2]);
+  // θ/2 ∈ [0°, 180°]: the figure's vector part always points along its axis, never against it.
+  const exact = (2 * Math.atan2(v, q[3])) / DEG;
+  const angle = Math.round(exact);
+  if (Math.abs(angle - exact) > 1e-6) return null;
+  const axis = v < 1e-12 ? axisNow : Object.keys(AXIS_LABELS).find((k) => {
+    const n = AXES[k];
+    const len = Math.hypot(n[0], n[1], n[2]);
+    return [0, 1, 2].every((i) => Math.abs(n[i] / len - q[i] / v) < 1e-9);
+  });
+  if (!axis) return null;
+  const built = axisAngleQuat(buf.q, axis, angle);
+  return [0, 1, 2, 3].every((i) => Math.abs(length * built[i] - q[i]) < 1e-9 * Math.max(1, L)) ? { axis, angle, length } : null;
+}
+
+/**
+ * The product figure for a hamilton-product case (a, b): a·b is the figure's
+ * q1·q2 with q1 = a, q2 = b (the left object), or its q2·q1 with q1 = b,
+ * q2 = a (the right one) when only b has a length other than 1.
+ */
+function showProduct(input: readonly unknown[], p: Params): Partial<Params> | string {
+  const [a, b] = input as [number[], number[]];
+  for (const [first, second] of [[a, b], [b, a]]) {
+    const q1 = asFigureQuat(first, true, p.q1Axis);
+    const q2 = asFigureQuat(second, false, p.q2Axis);
+    if (q1 && q2) return { q1Axis: q1.axis, q1Angle: q1.angle, q1Length: q1.length, q2Axis: q2.axis, q2Angle: q2.angle };
+  }
+  return 'The figure builds q1 and q2 from an axis in its list (x, y, z, (1, 1, 0), (0, 1, 1), (1, 1, 1)) and a whole number of degrees from 0° to 360°, q1 with a length from 0.5 to 2 and q2 of length 1, and this case’s a and b are not both of that kind.';
+}
 
 export default defineLesson({
   id: 'quaternions',
@@ -188,5 +237,8 @@ export default defineLesson({
         },
       ],
     },
+  },
+  exercises: {
+    'hamilton-product': { figure: 'product', show: showProduct },
   },
 });
