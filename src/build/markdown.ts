@@ -135,6 +135,8 @@ export function cspSafeMathML(html: string): string {
 /** markdown-it with $…$ and $$…$$ math rules. */
 export function createMarkdown(file: string): Markdown {
   const md = new MarkdownIt({ html: false, linkify: false, typographer: true });
+  // Curly quotes, but no (c) → ©: a task's "Rz(c)·Ry(b)" is code-like text, and the lessons use no (c), (tm) or --.
+  md.disable('replacements');
 
   md.inline.ruler.after('escape', 'math_inline', (state, silent) => {
     const src = state.src;

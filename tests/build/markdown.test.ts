@@ -130,6 +130,13 @@ describe('MathML under a strict CSP', () => {
   });
 });
 
+describe('typography', () => {
+  it('curls quotes but keeps (c), (r) and (tm) as written (an exercise task names Rz(c))', () => {
+    const { html } = renderLessonBody('"Quoted" Rz(c)·Ry(b)·Rx(a), (r), (tm).\n', ctx);
+    expect(html).toContain('“Quoted” Rz(c)·Ry(b)·Rx(a), (r), (tm).');
+  });
+});
+
 describe('an exercise block', () => {
   const ex = { ...ctx, exercise: (id: string) => (id === 'slerp' ? { name: 'slerp', params: ['a', 'b', 't'], task: 'Return the slerp of *a* and b.', starter: 'function slerp(a, b, t) {\n  return a < b;\n}\n' } : undefined) };
   const r = renderLessonBody('## Slerp\n\nText.\n\n::: exercise slerp\nMore of the task, with $t$.\nsource: slerp.slerp\n:::\n\n## Next\n', ex);
