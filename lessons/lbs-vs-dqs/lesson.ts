@@ -9,10 +9,10 @@ import { lbsRadiusRatio } from '../../src/core/skinning';
 import { css, palette } from '../../src/render/theme';
 import { formatDegrees, formatNumber } from '../../src/ui/format';
 import { defineLesson, type PlotSeries } from '../../src/ui/lesson';
-import { dqsJointTurn, measure, normalRuleGap, radiusCurves, volumeCurves } from './model';
+import { childWeight, dqsJointTurn, measure, normalRuleGap, radiusCurves, RINGS, ringX, volumeCurves } from './model';
 import { params, type Params } from './params';
 import { createCharacterScene } from './scene-character';
-import { createLimbScene } from './scene-limb';
+import { bendTwistDualQuat, blendCalls, createLimbScene } from './scene-limb';
 
 const LBS = css(palette.vermillion);
 const DQS = css(palette.blue);
@@ -27,6 +27,47 @@ const volumeSeries: PlotSeries[] = [
 ];
 
 const ratio = (x: number) => formatNumber(x, 3);
+
+const isDualQuat = (v: unknown): v is number[] => Array.isArray(v) && v.length === 8 && v.every((x) => typeof x === 'number' && Number.isFinite(x));
+const sameNumbers = (a: readonly number[], b: readonly number[]) => a.every((x, i) => Math.abs(x - b[i]) <= 1e-12);
+
+/** The blend widths of the slider (0 to 4 by 0.1), the current one first. */
+const widths = (first: number) => [first, ...Array.from({ length: 41 }, (_, i) => i / 10).filter((w) => w !== first)];
+
+/**
+ * The twist figure blends [identity, bendTwistDualQuat(twist, bend)] once per
+ * ring (blendCalls): a case shows when it is such a pair, at whole degrees in
+ * the sliders' ranges, with the Float32 weights of some ring at some width.
+ */
+function showBlend(input: readonly unknown[], p: Readonly<Params>): Partial<Params> | string {
+  const [dqs, weights] = input;
+  const why = 'The figure blends the limb’s two bones: bone 0 stays put (the identity, [0, 0, 0, 1, 0, 0, 0, 0]) and bone 1 only turns about the joint at the origin (a twist and a bend, no translation)';
+  if (!Array.isArray(dqs) || dqs.length !== 2 || !dqs.every(isDualQuat) || !Array.isArray(weights) || weights.length !== 2) {
+    return `${why}, so it shows only two influences; Draw with my code shows your blend on the limb’s own bones.`;
+  }
+  const [a, b] = dqs as number[][];
+  if (!sameNumbers(a, [0, 0, 0, 1, 0, 0, 0, 0])) {
+    const negated = sameNumbers(a, [0, 0, 0, -1, 0, 0, 0, 0]) && sameNumbers(b, [0, 0, 0, 1, 0, 0, 0, 0]);
+    return negated
+      ? `${why}, written with w = +1; this case writes bone 0 as −1. The nearest the figure comes is a twist of 360°, where bone 1 is written as the turn by 360° (w = −1) against bone 0’s +1: with Draw with my code on, set the twist to 360° to see what your blend does to q and −q.`
+      : `${why}; this case’s first dual quaternion is not the identity. Draw with my code shows your blend on the limb’s own bones.`;
+  }
+  // bendTwistDualQuat is [cb·st, sb·st, sb·ct, cb·ct] with the half angles, cb > 0 for a bend up to 150°.
+  const cb = Math.hypot(b[0], b[3]), sb = Math.hypot(b[1], b[2]);
+  const bend = Math.round((2 * Math.atan2(sb, cb)) / DEG);
+  // |x|: a −0 (or a round-off below 0) must not read as −360°; the exact check below rejects a true negative.
+  const twist = Math.round((2 * Math.atan2(Math.abs(b[0]), b[3])) / DEG);
+  if (!(bend <= 150 && twist >= 0 && twist <= 360) || !sameNumbers(b, bendTwistDualQuat(twist, bend))) {
+    return `${why}, written as the turn by the twist in whole degrees from 0° to 360° and a bend from 0° to 150°; this case’s second dual quaternion is not one of those. Draw with my code shows your blend on the limb’s own bones.`;
+  }
+  for (const width of widths(p.width)) {
+    for (let r = 0; r < RINGS; r++) {
+      const w1 = Math.fround(childWeight(ringX(r), width));
+      if (weights[0] === Math.fround(1 - w1) && weights[1] === w1) return { twist, bend, width, ...(p.show === 'lbs' ? { show: 'both' as const } : {}) };
+    }
+  }
+  return `The bones are the figure’s (twist ${twist}°, bend ${bend}°), but no ring of the limb has the weights ${weights.join(' and ')} at any blend width of the slider; Draw with my code shows your blend at the limb’s own weights.`;
+}
 
 /** The blend width shapes nothing while both limbs are at rest (it is shared by the two limb figures). */
 const widthAtRest = (p: Readonly<Params>) =>
@@ -108,5 +149,8 @@ export default defineLesson({
       controls: ['armTwist', 'armBend'],
       scene: createCharacterScene,
     },
+  },
+  exercises: {
+    'blend-dual-quaternions': { figure: 'twist', show: showBlend, calls: blendCalls },
   },
 });

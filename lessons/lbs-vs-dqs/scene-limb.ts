@@ -7,7 +7,7 @@
  * bones): the headings show the joint radius measured on the GPU pixels and
  * the largest GPU − CPU difference.
  */
-import { BufferAttribute, BufferGeometry, Mesh } from 'three';
+import { BufferAttribute, BufferGeometry, LineBasicMaterial, LineSegments, Mesh, type Vector3 } from 'three';
 import { DEG } from '../../src/core/angles';
 import { skinDQS, skinLBS } from '../../src/core/skinning';
 import { figureScene, split, whole } from '../../src/render/figure';
@@ -17,7 +17,7 @@ import { palette } from '../../src/render/theme';
 import { View3D } from '../../src/render/view';
 import { formatNumber } from '../../src/ui/format';
 import type { Params } from './params';
-import { BONES, boneMatrices, buildLimb, HALF_LENGTH, jointRadiusRatio, METHOD_NAME, RADIUS, writeWeights } from './model';
+import { BONES, boneMatrices, buildLimb, childWeight, HALF_LENGTH, jointRadiusRatio, METHOD_NAME, RADIUS, RINGS, ringX, SEGMENTS, writeWeights } from './model';
 
 export type LimbMode = 'twist' | 'elbow';
 
@@ -42,6 +42,55 @@ function maxDifference(gpu: Float32Array, cpu: Float64Array, n: number): number 
     }
   }
   return d;
+}
+
+/**
+ * Draw with my code: blendDualQuaternions on the twist figure's two bones,
+ * once per ring (a ring's vertices share their weights), in bone order with
+ * the ring's Float32 weights. Bone 0 is the identity; bone 1 is written as
+ * the turn q_z(bend)·q_x(twist) from the half angles, so past a twist of 180°
+ * its real part has w < 0 and the blend must choose the sign itself.
+ */
+export function blendCalls(p: Readonly<Params>): unknown[][] {
+  const calls: unknown[][] = [];
+  const bones = [[0, 0, 0, 1, 0, 0, 0, 0], bendTwistDualQuat(p.twist, p.bend)];
+  for (let r = 0; r < RINGS; r++) {
+    const w1 = Math.fround(childWeight(ringX(r), p.width));
+    calls.push([bones, [Math.fround(1 - w1), w1]]);
+  }
+  return calls;
+}
+
+/** The dual quaternion of C₁ = R_z(bend) R_x(twist) (no translation) from the half angles, w < 0 past a twist of 180°. */
+export function bendTwistDualQuat(twistDeg: number, bendDeg: number): number[] {
+  const ct = Math.cos((twistDeg * DEG) / 2), st = Math.sin((twistDeg * DEG) / 2);
+  const cb = Math.cos((bendDeg * DEG) / 2), sb = Math.sin((bendDeg * DEG) / 2);
+  // cos 90° is 6e-17 in floating point: snapped to 0, so a twist of 360° is exactly −1, as a check's case writes it.
+  return [cb * st, sb * st, sb * ct, cb * ct, 0, 0, 0, 0].map((x) => (Math.abs(x) < 1e-15 ? 0 : x));
+}
+
+/**
+ * The student's blend applied to (x, y, z) as a unit dual quaternion, with no
+ * normalizing of its own (as a shader that trusts its blend would): the
+ * sandwich r p r* + 2 (d r*)_vec, so a real part shorter than 1 shrinks the
+ * ring by |r|². Writes out[o…o+2]; false when v is not 8 finite numbers.
+ */
+function applyStudent(out: Float32Array, o: number, v: unknown, x: number, y: number, z: number): boolean {
+  if (!Array.isArray(v) || v.length !== 8 || !v.every((c) => typeof c === 'number' && Number.isFinite(c))) return false;
+  const [rx, ry, rz, rw, dx, dy, dz, dw] = v as number[];
+  const dot = rx * x + ry * y + rz * z, k = rw * rw - (rx * rx + ry * ry + rz * rz);
+  out[o] = k * x + 2 * dot * rx + 2 * rw * (ry * z - rz * y) + 2 * (rw * dx - dw * rx + (ry * dz - rz * dy));
+  out[o + 1] = k * y + 2 * dot * ry + 2 * rw * (rz * x - rx * z) + 2 * (rw * dy - dw * ry + (rz * dx - rx * dz));
+  out[o + 2] = k * z + 2 * dot * rz + 2 * rw * (rx * y - ry * x) + 2 * (rw * dz - dw * rz + (rx * dy - ry * dx));
+  return true;
+}
+
+/** Every other ring and every fourth line along the limb: the student's limb as a purple cage. */
+function cageIndex(): Uint32Array {
+  const seg: number[] = [];
+  for (let r = 0; r < RINGS; r += 2) for (let s = 0; s < SEGMENTS; s++) seg.push(r * SEGMENTS + s, r * SEGMENTS + ((s + 1) % SEGMENTS));
+  for (let r = 0; r + 1 < RINGS; r++) for (let s = 0; s < SEGMENTS; s += 4) seg.push(r * SEGMENTS + s, (r + 1) * SEGMENTS + s);
+  return Uint32Array.from(seg);
 }
 
 export function createLimbScene(mode: LimbMode) {
@@ -73,6 +122,41 @@ export function createLimbScene(mode: LimbMode) {
         return { method, view, mesh, readback, gpuRadius: NaN, gpuError: NaN };
       });
       const views = panels.map((q) => q.view);
+
+      // Draw with my code: the student's blended dual quaternions, one per ring, skin a purple cage over the faint DQS limb.
+      let student: readonly unknown[] | null = null;
+      let studentLabel = '';
+      let studentBad = 0;
+      const cagePositions = new Float32Array(3 * RINGS * SEGMENTS);
+      const cageGeometry = kit.own(new BufferGeometry());
+      const cageAttribute = new BufferAttribute(cagePositions, 3);
+      cageGeometry.setAttribute('position', cageAttribute);
+      cageGeometry.setIndex(new BufferAttribute(cageIndex(), 1));
+      // Drawn over the reference, never hidden by it: a ring your blend pulls inside the tube stays in view.
+      const cage = new LineSegments(cageGeometry, kit.own(new LineBasicMaterial({ color: palette.purple, depthTest: false, depthWrite: false })));
+      cage.renderOrder = 1;
+      cage.frustumCulled = false;
+      cage.visible = false;
+      const dqsPanel = panels[1];
+      dqsPanel.view.scene.add(cage);
+      const { baseColor, stripeColor } = dqsPanel.mesh.material.uniforms;
+      const setColor = (v: Vector3, hex: number) => v.set(((hex >> 16) & 255) / 255, ((hex >> 8) & 255) / 255, (hex & 255) / 255);
+      /** Skins the cage with the student's values (index-aligned with blendCalls: one per ring); counts the rings it could not use. */
+      const skinCage = () => {
+        studentBad = 0;
+        const rest = limb.positions;
+        for (let r = 0; r < RINGS; r++) {
+          const v = student?.[r];
+          for (let s = 0; s < SEGMENTS; s++) {
+            const i = 3 * (r * SEGMENTS + s);
+            if (applyStudent(cagePositions, i, v, rest[i], rest[i + 1], rest[i + 2])) continue;
+            // A value it cannot use puts the ring on the joint, so it shows as a collapse there.
+            cagePositions.fill(0, i, i + 3);
+            if (s === 0) studentBad++;
+          }
+        }
+        cageAttribute.needsUpdate = true;
+      };
       kit.orbit(views);
       /** The twist, bend and blend width the GPU numbers were measured at. */
       const measured = [NaN, NaN, NaN];
@@ -140,6 +224,15 @@ export function createLimbScene(mode: LimbMode) {
       return {
         views,
         gap: palette.grid,
+        student(values, label) {
+          student = mode === 'twist' ? values : null;
+          studentLabel = label;
+          cage.visible = student !== null;
+          // The reference goes faint, its stripes too, so the purple cage leads.
+          setColor(baseColor.value as Vector3, student ? palette.faintBlue : METHOD_COLOR.dqs);
+          setColor(stripeColor.value as Vector3, student ? palette.grid : palette.ink);
+          if (student) skinCage();
+        },
         layout(w, h) {
           width = w;
           height = h;
@@ -174,8 +267,14 @@ export function createLimbScene(mode: LimbMode) {
             const gpu = q.gpuRadius === q.gpuRadius
               ? `GPU: joint r′/r = ${formatNumber(q.gpuRadius, 3)} · max |GPU − CPU| = ${q.gpuError.toExponential(1)}`
               : 'GPU readback unavailable (no float render target here, or the context is lost)';
-            kit.labels.heading(q.view, METHOD_NAME[q.method], gpu);
+            const mine = q === dqsPanel && student
+              ? studentBad > 0
+                ? ` · your ${studentLabel}: not 8 finite numbers at ${studentBad} of ${RINGS} rings (drawn at the joint)`
+                : ` · purple: your ${studentLabel}, faint: the course's`
+              : '';
+            kit.labels.heading(q.view, METHOD_NAME[q.method], gpu + mine);
           }
+          cage.position.copy(dqsPanel.mesh.position);
         },
       };
     });
