@@ -54,4 +54,11 @@ export default defineLesson({
       },
     },
   },
+  exercises: {
+    'linear-blend-skinning': {
+      figure: 'rigid',
+      show: () =>
+        'The figure skins the character’s own vertices with the skinning matrices of its arm and elbow sliders, and a check’s vertex and matrices are made up for the check, so it cannot be put there.',
+    },
+  },
 });
