@@ -186,6 +186,19 @@ export default defineLesson({
       },
     },
   },
+  exercises: {
+    'clip-to-box': {
+      figure: 'inspector',
+      // The figures are pictures made by the GPU pass chain; the one place a single clip shows is the inspected pixel.
+      show: () =>
+        'The box and the history come from the nine pixels of the picture, and no pixel of it has this case’s; Draw with my code puts your clipToBox on the inspected pixel’s own history and box.',
+      /** Draw with my code: the inspected pixel's history and box in the mode's colour space (none without a history). */
+      calls(p) {
+        const d = inspect(world(p), p.px, p.py);
+        return d.inside ? [[[...d.before], [...d.lo], [...d.hi]]] : [];
+      },
+    },
+  },
 });
 
 export { REPLAY, frameAt };

@@ -8,17 +8,20 @@
  * velocity, rejection mask, reference) show the CPU copy (model.ts), which
  * the e2e test checks the GPU against. The picked pixel and its 3×3
  * neighbourhood are outlined; a click picks a pixel (the x and y sliders do
- * it from the keyboard).
+ * it from the keyboard). Draw with my code (clip-to-box) adds the student's
+ * clip of the inspected pixel's history beside the core's.
  */
 import { DataTexture, DoubleSide, GLSL3, Mesh, PlaneGeometry, RawShaderMaterial, Uniform, Vector2, Vector3, type Texture } from 'three';
+import { clipToBox, yCoCgToRgb } from '../../src/core/taa';
 import { figureScene, whole } from '../../src/render/figure';
+import { Markers } from '../../src/render/markers';
 import { targetSupport, type TargetPrecision } from '../../src/render/gpu';
 import { TaaScenePass } from '../../src/render/gpu/taa-scene';
 import { flipRows, floatDataTexture, ResolveChain } from '../../src/render/gpu/taa-lesson';
 import type { SceneContext } from '../../src/render/stage';
 import { palette } from '../../src/render/theme';
 import { View2D } from '../../src/render/view';
-import { createFrameState, jitterPositions, referenceFrame, renderFrame, REPLAY, reprojectedHistory, runReplay, WORLD, frameStateAt, world, type ResolveParams } from './model';
+import { createFrameState, inspect, jitterPositions, referenceFrame, renderFrame, REPLAY, reprojectedHistory, runReplay, WORLD, frameStateAt, world, type ResolveParams } from './model';
 import { H, MODE_OPTIONS, W, type Params } from './params';
 
 const vertexShader = `precision highp float;
@@ -217,9 +220,67 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'c
       uniforms.image.value = cpuTexture;
     }
 
+    // Draw with my code (the inspector): the student's clip of the inspected pixel's history into its box
+    // (values of clipCalls), as a swatch framed in purple beside the core's, smaller and framed in grey.
+    let student: readonly unknown[] | null = null;
+    let studentLabel = '';
+    const frames = new Markers(2, 'rect', palette.purple, 1, 0.1);
+    const swatches = new Markers(2, 'rect', palette.ink, 1, 0.2);
+    view.scene.add(frames.mesh, swatches.mesh);
+    const clipped = new Float64Array(3);
+    const swatchRgb = new Float64Array(3);
+    const toHex = (c: ArrayLike<number>) => {
+      let hex = 0;
+      for (let k = 0; k < 3; k++) hex = (hex << 8) | Math.round(255 * Math.min(1, Math.max(0, c[k])));
+      return hex;
+    };
+    /** The student's value as 3 finite numbers in `clipped`, or false. */
+    const studentColour = (v: unknown) => {
+      if (!Array.isArray(v) || v.length !== 3 || !v.every((x) => typeof x === 'number' && Number.isFinite(x))) return false;
+      for (let k = 0; k < 3; k++) clipped[k] = v[k] as number;
+      return true;
+    };
+    const f3 = (c: ArrayLike<number>) => Array.from(c, (x) => x.toFixed(3)).join(', ');
+    function drawStudent(params: Readonly<Params>): void {
+      frames.count = 0;
+      swatches.count = 0;
+      if (!student) return;
+      const d = inspect(world(params), params.px, params.py);
+      if (!d.inside) {
+        kit.labels.add(`your ${studentLabel}: this pixel has no history to clip`, view.x + 10, view.y + view.height - 24);
+        return;
+      }
+      // Beside the 3×3 box, to the right (left near the right edge); world y grows upwards.
+      const right = params.px + 7 < W;
+      const x0 = right ? params.px + 2.5 : params.px - 5.5;
+      const yTop = Math.min(H - 0.5, H - params.py + 1.5);
+      const ycocg = d.space === 'ycocg';
+      const mine = studentColour(student[0]);
+      if (mine) {
+        if (ycocg) yCoCgToRgb(swatchRgb, clipped);
+        else swatchRgb.set(clipped);
+        frames.placeRect(0, x0 - 0.35, yTop + 0.35, x0 + 3.35, yTop - 3.35, palette.purple);
+        swatches.placeRect(0, x0, yTop, x0 + 3, yTop - 3, toHex(swatchRgb));
+      }
+      clipToBox(clipped, d.before, d.lo, d.hi);
+      if (ycocg) yCoCgToRgb(swatchRgb, clipped);
+      else swatchRgb.set(clipped);
+      frames.placeRect(1, x0 + 0.25, yTop - 3.6, x0 + 2.25, yTop - 5.6, palette.grid);
+      swatches.placeRect(1, x0 + 0.45, yTop - 3.8, x0 + 2.05, yTop - 5.4, toHex(swatchRgb));
+      frames.count = swatches.count = 2;
+      const space = ycocg ? 'YCoCg' : 'RGB';
+      const yours = mine ? `[${f3(student[0] as number[])}]` : 'not 3 numbers';
+      kit.labels.add(`purple: your ${studentLabel} of the history into the box (${space}): ${yours}`, view.x + 10, view.y + view.height - 40);
+      kit.labels.add(`grey, smaller: the course’s: [${f3(clipped)}]`, view.x + 10, view.y + view.height - 22);
+    }
+
     return {
       views: [view],
       gap: palette.grid,
+      student(values, label) {
+        student = values;
+        studentLabel = label;
+      },
       layout(w, h) {
         const r = whole(w, h);
         view.layout(r.x, r.y, r.width, r.height);
@@ -263,6 +324,7 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'c
           showCpu(image);
         }
         uniforms.pick.value.set(params.px, H - 1 - params.py);
+        drawStudent(params);
         kit.labels.heading(view, v === 'reference' ? 'Reference' : MODE_OPTIONS[p.mode], `frame ${r.last} · ${viewNote(v)}`);
       },
     };
