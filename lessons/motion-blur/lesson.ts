@@ -4,7 +4,7 @@
  * math is in src/core/sampling.ts; the bar, the strips and the estimators in
  * ./model.ts; the schema in ./params.ts.
  */
-import { boxShutterResponse, exposureTime, wagonWheelApparentSpeed, wagonWheelStep } from '../../src/core/sampling';
+import { boxShutterResponse, cdfPoints, exposureTime, SHUTTER_PRESETS, wagonWheelApparentSpeed, wagonWheelStep } from '../../src/core/sampling';
 import { stepsAt } from '../../src/core/simulation';
 import { css, palette } from '../../src/render/theme';
 import { formatNumber } from '../../src/ui/format';
@@ -87,6 +87,57 @@ function looks(rule: number): string {
   if (Math.abs(rule) < 1e-9) return 'standing still';
   if (rule === -0.5) return 'ambiguous (half a spoke a frame)';
   return rule < 0 ? 'turning backwards' : 'turning forwards';
+}
+
+/**
+ * Show in the figure (shutter-inverse-cdf): the case's trapezoid as its preset, or else as the complex profile
+ * through (0, 0), (open, 1), (1 − close, 1), (1, 0) (normalised like the trapezoid); its points move in steps of
+ * 0.01. The figure's ticks are its own times from its own ξ, not the case's ξ.
+ */
+function showTrapezoid(input: readonly unknown[]): Partial<Params> | string {
+  const [open, close] = input as number[];
+  const preset = (Object.keys(SHUTTER_PRESETS) as (keyof typeof SHUTTER_PRESETS)[]).find((k) => SHUTTER_PRESETS[k].open === open && SHUTTER_PRESETS[k].close === close);
+  if (preset) return { profile: preset, weighting: 'importance' };
+  const onGrid = (x: number) => Math.abs(100 * x - Math.round(100 * x)) < 1e-9;
+  if (!onGrid(open) || !onGrid(close)) return 'The complex profile’s points move in steps of 0.01, and this case’s open or close is between them.';
+  const o = Math.round(100 * open) / 100;
+  const c = Math.round(100 * close) / 100;
+  const shape: number[][] = [o > 0 ? [0, 0] : [0, 1]];
+  if (o > 0) shape.push([o, 1]);
+  if (1 - c > o) shape.push([Math.round(100 * (1 - c)) / 100, 1]);
+  shape.push(c > 0 ? [1, 0] : [1, 1]);
+  return { profile: 'complex', shape, weighting: 'importance' };
+}
+
+/**
+ * The figure's profile as a trapezoid (open, close), or null: a preset, or the complex profile through
+ * (0, 0 or h), (open, h), (1 − close, h), (1, 0 or h) with one height h (the points move in steps of 0.01).
+ */
+function trapezoidOf(profile: string, shape: readonly (readonly number[])[]): { open: number; close: number } | null {
+  if (profile !== 'complex') return SHUTTER_PRESETS[profile as keyof typeof SHUTTER_PRESETS] ?? null;
+  const m = shape.length;
+  if (m < 2 || shape[0][0] !== 0 || shape[m - 1][0] !== 1) return null;
+  const h = Math.max(...shape.map((q) => q[1]));
+  if (!(h > 0)) return null;
+  const first = shape[0][1] === 0 ? 1 : shape[0][1] === h ? 0 : -1;
+  const last = shape[m - 1][1] === 0 ? m - 2 : shape[m - 1][1] === h ? m - 1 : -1;
+  if (first < 0 || last < first) return null;
+  for (let i = first; i <= last; i++) if (shape[i][1] !== h) return null;
+  const cent = (x: number) => Math.round(100 * x) / 100;
+  return { open: cent(shape[first][0]), close: cent(1 - shape[last][0]) };
+}
+
+const xiScratch = new Float64Array(64);
+/**
+ * Draw with my code: shutterSample(open, close, ξ) at the figure's ξ (its stratified points, one per tick, as
+ * rowEstimate draws them) when the ticks are times with density W of a trapezoid; none otherwise.
+ */
+function shutterCalls(p: Readonly<Params>): unknown[][] {
+  const trapezoid = trapezoidOf(p.profile, p.shape);
+  if (!trapezoid || p.weighting === 'uniform') return [];
+  const n = Number(p.samples);
+  cdfPoints(xiScratch, n, 'stratified', p.seed);
+  return Array.from(xiScratch.subarray(0, n), (xi) => [trapezoid.open, trapezoid.close, xi]);
 }
 
 export default defineLesson({
@@ -221,6 +272,13 @@ export default defineLesson({
           { label: 'RMS error against the reference', value: formatNumber(Math.sqrt(sq / POST_W), 4) },
         ];
       },
+    },
+  },
+  exercises: {
+    'shutter-inverse-cdf': {
+      figure: 'shutter',
+      show: showTrapezoid,
+      calls: shutterCalls,
     },
   },
 });

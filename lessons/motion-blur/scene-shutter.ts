@@ -5,7 +5,8 @@
  * can be dragged (keys 1–6 pick a point, arrows move it; the point controls
  * under the figure do the same). Below, a bar 4 px wide moving across a row
  * of point pixels: the exact exposure as a line, the N-sample estimate as
- * columns.
+ * columns. Draw with my code (shutter-inverse-cdf) draws the student's
+ * times for the figure's ξ as purple ticks over the reference's, in grey.
  */
 import { figureScene, split, whole } from '../../src/render/figure';
 import { Discs, enableDrag, nearestHandle, Stroke, View2D } from '../../src/render/gizmos2d';
@@ -36,7 +37,11 @@ export function createShutterScene(ctx: SceneContext<P>) {
     const ghostXY = new Float64Array(2 * MAX_POINTS);
     const ticks = new Markers(MAX_N, 'rect', palette.vermillion, 1, 0.1);
     const handles = new Discs(MAX_POINTS, palette.orange, 8, 0.3);
-    shutter.scene.add(axis.mesh, ghost.mesh, curve.mesh, ticks.mesh, handles.mesh);
+    // Draw with my code: the student's shutterSample at the figure's ξ (values of shutterCalls, one per tick).
+    const mine = new Markers(MAX_N, 'rect', palette.purple, 1, 0.15);
+    let student: readonly unknown[] | null = null;
+    let studentLabel = '';
+    shutter.scene.add(axis.mesh, ghost.mesh, curve.mesh, ticks.mesh, mine.mesh, handles.mesh);
     const rowAxis = new Stroke(2, palette.axis, 1.5, -0.2);
     const exactLine = new Stroke(2 * ROW_W, palette.ink, 2.5, 0.2);
     const columns = new Markers(ROW_W, 'rect', palette.sky, 1, 0);
@@ -92,6 +97,10 @@ export function createShutterScene(ctx: SceneContext<P>) {
     return {
       views: [shutter, row],
       gap: palette.grid,
+      student(values, label) {
+        student = values;
+        studentLabel = label;
+      },
       layout(w, h) {
         const s = split(whole(w, h), 0.5, 99);
         shutter.layout(s.first.x, s.first.y, s.first.width, s.first.height);
@@ -135,11 +144,29 @@ export function createShutterScene(ctx: SceneContext<P>) {
         let sw = 0;
         for (let k = 0; k < n; k++) sw += weighting === 'importance' ? 1 : profile.weight(times[k]);
         const tickH = -shutter.minY * 0.9;
+        const tickColor = student && student.length > 0 ? palette.muted : palette.vermillion;
         for (let k = 0; k < n; k++) {
           const wk = weighting === 'importance' ? 1 : (n * profile.weight(times[k])) / (sw || 1);
-          ticks.placeRect(k, times[k] * UX - 0.8 * upp, shutter.minY * 0.95, times[k] * UX + 0.8 * upp, shutter.minY * 0.95 + Math.min(1.5, wk) * tickH * 0.66);
+          ticks.placeRect(k, times[k] * UX - 0.8 * upp, shutter.minY * 0.95, times[k] * UX + 0.8 * upp, shutter.minY * 0.95 + Math.min(1.5, wk) * tickH * 0.66, tickColor);
         }
         ticks.count = n;
+        // The student's times: purple, taller than the reference's, which turn grey (calls are empty where the figure's times are not a trapezoid's inverse CDF).
+        let nMine = 0;
+        if (student) {
+          for (let k = 0; k < Math.min(n, student.length); k++) {
+            const u = student[k];
+            if (typeof u !== 'number' || !(u >= 0 && u <= 1)) continue;
+            mine.placeRect(nMine++, u * UX - 1.2 * upp, shutter.minY * 0.95, u * UX + 1.2 * upp, -shutter.minY * 0.6);
+          }
+          const text =
+            student.length === 0
+              ? `your ${studentLabel} draws on a trapezoid (a preset, or points like one) with density-W times only`
+              : nMine < Math.min(n, student.length)
+                ? `purple: your ${studentLabel} (${Math.min(n, student.length) - nMine} of ${n} not a time in [0, 1])`
+                : `purple: your ${studentLabel} · grey: the course’s`;
+          labels.add(text, shutter.x + 10, shutter.y + 46);
+        }
+        mine.count = nMine;
         for (let i = 0; i < MAX_POINTS; i++)
           if (i < shape.length) handles.place(i, shape[i][0] * UX, shape[i][1], upp, i === selected ? palette.vermillion : palette.orange);
         handles.count = complex ? shape.length : 0;
