@@ -7,12 +7,51 @@ import { missProbability } from '../../src/core/collision';
 import { css, palette } from '../../src/render/theme';
 import { formatNumber } from '../../src/ui/format';
 import { defineLesson } from '../../src/ui/lesson';
-import { PAIRS_SECONDS, params } from './params';
+import { PAIRS_SECONDS, params, type Params } from './params';
 import { missCurves, laneReadouts, adaptiveReadouts, responseReadouts, pairsReadouts, MC_TRIALS, MC_SEED } from './readouts';
 import { createTunnelScene } from './scene-tunnel';
 import { createAdaptiveScene } from './scene-adaptive';
 import { createResponseScene } from './scene-response';
 import { createPairsScene } from './scene-pairs';
+
+/** On the figure's grid (values off it are clamped): a multiple of `step`, up to round-off. */
+const onGrid = (x: number, step: number) => Math.abs(x / step - Math.round(x / step)) < 1e-9;
+
+/**
+ * Show in the figure (swept-sphere-plane): the tunnel lane is the motion along the plane's normal (motion along
+ * the plane does not change τ), approaching from the front, with the contact in the step from frame 1 to frame 2:
+ * frame 1 at the gap s₀ − r = (1 − φ)·vΔt, so φ = 1 − τ and vΔt = s₀ − s₁. The lane's radius is at most 0.5 m,
+ * so a larger case is scaled down (τ does not change when every length does).
+ */
+function showSweep(input: readonly unknown[], p: Readonly<Params>): Partial<Params> | string {
+  const [c0, c1, r, n, d] = input as [number[], number[], number, number[], number];
+  const dist = (c: number[]) => n[0] * c[0] + n[1] * c[1] + n[2] * c[2] - d;
+  const s0 = dist(c0);
+  // The lane is seen from the side the sphere starts on.
+  const side = s0 < 0 ? -1 : 1;
+  const a0 = side * s0;
+  const a1 = side * dist(c1);
+  if (!(r > 0) || a0 <= r) return 'This sphere touches the plane at the start of the step; the lane’s ball always starts clear of the wall.';
+  if (a1 >= a0) return 'This sphere moves along the plane or away from it; the lane’s ball always flies at the wall.';
+  if (a1 > r) return 'This step ends before the sphere reaches the plane; in the lane the ball always reaches the wall by frame 2.';
+  const tau = (a0 - r) / (a0 - a1);
+  const phase = 1 - tau;
+  if (!onGrid(phase, 0.01) || phase > 0.99) return `This contact is at τ = ${formatNumber(tau, 6)}; the lane’s phase φ = 1 − τ moves in steps of 0.01 from 0 to 0.99.`;
+  const fpsList = [p.fps, ...Array.from({ length: 111 }, (_, i) => 10 + i)];
+  // The case as it is (k = 1), else scaled so that the radius is a whole number of centimetres up to 0.5 m.
+  for (const k of [1, ...Array.from({ length: 49 }, (_, i) => (0.5 - 0.01 * i) / r)]) {
+    const radius = r * k;
+    if (!onGrid(radius, 0.01) || radius < 0.02 - 1e-12 || radius > 0.5 + 1e-12) continue;
+    const fps = fpsList.find((f) => {
+      const v = (a0 - a1) * k * f;
+      return onGrid(v, 0.5) && v >= 0.5 - 1e-12 && v <= 60 + 1e-12;
+    });
+    if (fps === undefined) continue;
+    const speed = Math.round((a0 - a1) * k * fps * 2) / 2;
+    return { method: 'continuous', radius: Math.round(radius * 100) / 100, speed, fps, phase: Math.round(phase * 100) / 100 };
+  }
+  return 'No radius, speed and frame rate of the lane make this step (radius 0.02 to 0.5 m in centimetres, speed up to 60 m/s in halves).';
+}
 
 export default defineLesson({
   id: 'collisions',
@@ -74,5 +113,10 @@ export default defineLesson({
       readouts: pairsReadouts,
     },
   },
+  exercises: {
+    'swept-sphere-plane': {
+      figure: 'tunnel',
+      show: showSweep,
+    },
+  },
 });
-
