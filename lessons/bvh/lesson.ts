@@ -90,4 +90,12 @@ export default defineLesson({
       },
     },
   },
+  exercises: {
+    'ray-box': {
+      figure: 'query',
+      // The query's ray always starts 2.3 from the knot's centre and points at it, and its boxes are the tree's own.
+      show: () =>
+        'The query figure traces its own ray (from a point 2.3 from the knot’s centre, aimed at the centre) through the boxes of its tree, so it cannot take this case’s ray and box.',
+    },
+  },
 });
