@@ -1,22 +1,96 @@
 /**
- * Inputs the graders share. Coordinates are doubles in a modest range, with
- * values below 1e-6 in size snapped to 0: fast-check likes denormals such as
- * 5e-324, and 1 / 5e-324 = Infinity turns a fair question into a question
- * about overflow. Edge cases are mixed in by each exercise as constants.
+ * Inputs the graders share. Numbers are drawn evenly over their range (not
+ * fc.double: it spreads its draws over the representable doubles, so most of
+ * those it draws from a range around 0 are tiny), with the range's exact edge
+ * values (0, ±1, both ends) mixed in as constants. Coordinates below 1e-6 in
+ * size are snapped to 0, so a shrunk case never asks about 1 / 1e-8.
+ * Exercises mix in their own edge cases as constants too.
  */
 import fc from 'fast-check';
 import { fromRotationTranslation } from '../core/mat4';
 
 const snap = (x: number) => (Math.abs(x) < 1e-6 ? 0 : x);
 
-/** A double in [−r, r], tiny values snapped to 0. */
-export function coord(r = 10): fc.Arbitrary<number> {
-  return fc.double({ min: -r, max: r, noNaN: true }).map(snap);
+/** The fewest decimals (up to 17) that write x exactly. */
+function decimals(x: number): number {
+  for (let d = 0; d < 17; d++) if (Number(x.toFixed(d)) === x) return d;
+  return 17;
 }
 
-/** A double in [lo, hi]. */
+/**
+ * A double drawn uniformly from [lo, hi], unbiased (fast-check's bias would
+ * put a fifth of the draws next to `toward` and the ends, which the constants
+ * of {@link spread} cover). It shrinks to `toward`, then to fewer decimals
+ * (truncated, then rounded), then ½, ¼, … of the way to `toward` at the same
+ * decimals: each step writes shorter, or as short and nearer, so shrinking
+ * ends, and a failing 2.718281828 ends as 2 or 2.7, not as 2.0000000001.
+ */
+class Uniform extends fc.Arbitrary<number> {
+  constructor(
+    private readonly lo: number,
+    private readonly hi: number,
+    private readonly toward: number,
+  ) {
+    super();
+  }
+  generate(mrng: fc.Random): fc.Value<number> {
+    return new fc.Value(Math.min(this.hi, this.lo + (this.hi - this.lo) * mrng.nextDouble()), undefined);
+  }
+  canShrinkWithoutContext(v: unknown): v is number {
+    return typeof v === 'number' && v >= this.lo && v <= this.hi;
+  }
+  shrink(x: number): fc.Stream<fc.Value<number>> {
+    return fc.stream(this.simpler(x)).map((y) => new fc.Value(y, undefined));
+  }
+  private *simpler(x: number): Generator<number> {
+    const { lo, hi, toward } = this;
+    if (x === toward) return;
+    yield toward;
+    const d = decimals(x);
+    const tried = new Set([x, toward]);
+    const fresh = (y: number) => {
+      if (y < lo || y > hi || tried.has(y)) return false;
+      tried.add(y);
+      return true;
+    };
+    for (let e = 0; e < d; e++) {
+      for (const y of [Math.trunc(x * 10 ** e) / 10 ** e, Number(x.toFixed(e))]) {
+        if (decimals(y) < d && fresh(y)) yield y;
+      }
+    }
+    for (let f = 0.5; f > 1e-6; f /= 2) {
+      const y = Number((x - (x - toward) * f).toFixed(d));
+      if (Math.abs(y - toward) >= Math.abs(x - toward)) break;
+      if (fresh(y)) yield y;
+    }
+  }
+}
+
+/**
+ * Nine parts in ten uniform over [lo, hi] (through `uniform`), shrinking to
+ * the value nearest 0; one part the exact edge values 0, ±1, lo, hi that lie
+ * in [lo, hi]. As parts for fc.oneof, so {@link niceCoord} adds its integers
+ * without a oneof inside a oneof (a full check draws thousands).
+ */
+function spread(lo: number, hi: number, uniform = (a: fc.Arbitrary<number>) => a) {
+  const toward = Math.min(Math.max(0, lo), hi);
+  const edges = [...new Set([toward, 0, 1, -1, lo, hi])].filter((x) => lo <= x && x <= hi);
+  return [
+    { arbitrary: uniform(new Uniform(lo, hi, toward)), weight: 9 },
+    { arbitrary: fc.constantFrom(...edges), weight: 1 },
+  ];
+}
+
+const snapped = (a: fc.Arbitrary<number>) => a.map(snap);
+
+/** A double in [−r, r], even over the range, with 0, ±1 and ±r as constants, tiny values snapped to 0; shrinks to 0. */
+export function coord(r = 10): fc.Arbitrary<number> {
+  return fc.oneof(...spread(-r, r, snapped));
+}
+
+/** A double in [lo, hi], even over the range, with lo, hi and 0, ±1 where inside as constants; shrinks to the value nearest 0. */
 export function between(lo: number, hi: number): fc.Arbitrary<number> {
-  return fc.double({ min: lo, max: hi, noNaN: true }).map((x) => (Math.abs(x - lo) < 1e-12 ? lo : x));
+  return fc.oneof(...spread(lo, hi));
 }
 
 export function vec(n: number, r = 10): fc.Arbitrary<number[]> {
@@ -45,7 +119,7 @@ export const unitQuat = (): fc.Arbitrary<number[]> => unit(4);
  * where an exact tie (a ray through an edge) would let round-off decide.
  */
 export function niceCoord(r = 10): fc.Arbitrary<number> {
-  return fc.oneof({ withCrossShrink: true }, fc.integer({ min: -r, max: r }), coord(r));
+  return fc.oneof({ withCrossShrink: true }, { arbitrary: fc.integer({ min: -r, max: r }), weight: 10 }, ...spread(-r, r, snapped));
 }
 
 export function niceVec(n: number, r = 10): fc.Arbitrary<number[]> {
@@ -69,17 +143,12 @@ export function paramInside(): fc.Arbitrary<number> {
 
 export { normalized };
 
-const STEPS = 2 ** 30;
-
 /**
- * A double spread evenly over [lo, hi], shrinking to the middle. Unlike
- * {@link between} around 0: fc.double spreads over the representable
- * doubles, so most of those it draws from a range around 0 are tiny.
+ * A double spread evenly over [lo, hi], shrinking to the middle, with no
+ * constants (the exercises that use it give their own edge cases).
  */
 export function evenly(lo: number, hi: number): fc.Arbitrary<number> {
-  const mid = (lo + hi) / 2;
-  const half = (hi - lo) / 2;
-  return fc.integer({ min: -STEPS, max: STEPS }).map((k) => (k === STEPS ? hi : k === -STEPS ? lo : mid + (half * k) / STEPS));
+  return new Uniform(lo, hi, (lo + hi) / 2);
 }
 
 /**

@@ -6,10 +6,19 @@ import { between, niceVec, unitQuat, vec } from './arbitraries';
 import { compareRigidMotion } from './compare';
 import type { Exercise, Property, StudentFn } from './grader';
 
-/** src/core's `blend` over all the influences given, returning a new array of 8 numbers. */
+/**
+ * src/core's `blend` over all the influences given, returning a new array of 8 numbers.
+ * The influences are packed by a plain loop: `dqs.flat()` is several times slower in V8.
+ */
 export function reference(dqs: number[][], weights: number[]): number[] {
-  const out = new Array<number>(8).fill(0);
-  return dq.blend(out, dqs.flat(), dqs.map((_, k) => k), weights, dqs.length) as number[];
+  const n = dqs.length;
+  const packed = new Float64Array(8 * n);
+  const joints = new Array<number>(n);
+  for (let k = 0; k < n; k++) {
+    packed.set(dqs[k], 8 * k);
+    joints[k] = k;
+  }
+  return dq.blend(new Array<number>(8).fill(0), packed, joints, weights, n) as number[];
 }
 
 /** A unit dual quaternion: a rotation, a translation of up to 10, and either sign. */
@@ -31,7 +40,9 @@ function weightsFor(n: number): fc.Arbitrary<number[]> {
     });
 }
 
-const influences = fc.integer({ min: 1, max: dq.MAX_INFLUENCES }).chain((n) => fc.tuple(fc.array(motion, { minLength: n, maxLength: n }), weightsFor(n)));
+/** 1 to 4 influences; the arbitrary for each count is built once, not on every draw. */
+const influencesOf = Array.from({ length: dq.MAX_INFLUENCES }, (_, i) => fc.tuple(fc.array(motion, { minLength: i + 1, maxLength: i + 1 }), weightsFor(i + 1)));
+const influences = fc.integer({ min: 1, max: dq.MAX_INFLUENCES }).chain((n) => influencesOf[n - 1]);
 
 /** Sets where signs matter: a motion with its own negative, and neighbours stored with opposite signs. */
 const antipodal: fc.Arbitrary<unknown[]> = fc.oneof(

@@ -25,9 +25,16 @@ const dir = fc
   .map(([d, z]) => d.map((x, i) => (z[i] === 'zero' ? 0 : z[i] === 'negzero' ? -0 : x)))
   .filter((d) => d.some((x) => x !== 0));
 
+/**
+ * Where a point lies across the box on each axis, −1 (min) to 1 (max), kept
+ * off the faces: a ray aimed exactly at an edge, or an origin exactly on the
+ * surface, is a tie that round-off decides (the exact ones are constants).
+ */
+const across = vec(3, 0.999);
+
 /** Rays aimed at a point of the box (most hit), and rays in any direction (most miss). */
 const generic: fc.Arbitrary<unknown[]> = fc.oneof(
-  fc.tuple(vec(3, 10), box, vec(3, 1), between(0.2, 3)).map(([o, [lo, hi], f, k]) => {
+  fc.tuple(vec(3, 10), box, across, between(0.2, 3)).map(([o, [lo, hi], f, k]) => {
     const target = lo.map((x, i) => x + ((f[i] + 1) / 2) * (hi[i] - x));
     return [o, target.map((x, i) => (x - o[i]) * k), lo, hi];
   }),
@@ -53,7 +60,7 @@ const zeroComponent: unknown[][] = [
 ];
 
 const inside: fc.Arbitrary<unknown[]> = fc
-  .tuple(box, vec(3, 1), dir)
+  .tuple(box, across, dir)
   .map(([[lo, hi], f, d]) => [lo.map((x, i) => x + ((f[i] + 1) / 2) * (hi[i] - x)), d, lo, hi]);
 
 const insideExact: unknown[][] = [
@@ -64,7 +71,7 @@ const insideExact: unknown[][] = [
 ];
 
 /** The box behind the ray: dir points away from every point of it. */
-const behind: fc.Arbitrary<unknown[]> = fc.tuple(box, vec(3, 1), between(0.5, 5)).map(([[lo, hi], f, k]) => {
+const behind: fc.Arbitrary<unknown[]> = fc.tuple(box, across, between(0.5, 5)).map(([[lo, hi], f, k]) => {
   const o = lo.map((x, i) => x + ((f[i] + 1) / 2) * (hi[i] - x));
   o[0] = hi[0] + k; // in front of the max.x face
   return [o, [1, f[1] * 0.1, f[2] * 0.1], lo, hi];

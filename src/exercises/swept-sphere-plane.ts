@@ -2,7 +2,7 @@
 import fc from 'fast-check';
 import { sweptSpherePlane } from '../core/collision';
 import { EPS64 } from '../core/tolerance';
-import { between, coord, unit, vec } from './arbitraries';
+import { between, coord, evenly, unit, vec } from './arbitraries';
 import { compareNumber } from './compare';
 import type { Exercise, Property, StudentFn } from './grader';
 
@@ -19,7 +19,8 @@ function at(n: number[], d: number, s: number, u: number[]): number[] {
 
 /**
  * A step with the signed distances s0 and s1 of its ends drawn by `dist` (given r).
- * r ≥ 0.1 and the generated distances keep clear of ±r by a margin: the
+ * r ≥ 0.1 and the generated distances keep clear of ±r by a margin (or are
+ * drawn by `evenly`, which has no constants such as ±1 to meet r = 1): the
  * exact boundaries (touching at the start or the end) are constants, where
  * no round-off of the centre can tip the answer.
  */
@@ -86,7 +87,7 @@ const properties: Property[] = [
     name: 'gives the first τ in [0, 1] at which the sphere touches the plane, from either side',
     arbitrary: fc.oneof(
       { arbitrary: axisStep, weight: 3 },
-      { arbitrary: step(() => fc.tuple(coord(), coord())), weight: 1 },
+      { arbitrary: step(() => fc.tuple(evenly(-10, 10), evenly(-10, 10))), weight: 1 },
       { arbitrary: fc.constantFrom(...exact), weight: 1 },
     ),
     check: agrees,
@@ -110,7 +111,7 @@ const properties: Property[] = [
   {
     name: 'finds the contact coming from behind the plane (n·c < d) as well as from the front',
     arbitrary: fc.oneof(
-      step((r) => fc.tuple(between(-10, -r * 1.01 - 0.01), between(-r, 10))),
+      step((r) => fc.tuple(between(-10, -r * 1.01 - 0.01), between(-0.99 * r, 10))),
       fc.constantFrom(exact[4], exact[6]),
     ),
     check: agrees,

@@ -117,7 +117,7 @@ describe('grade', () => {
   });
   it('gives the shrunk input, the reference’s value and the student’s', () => {
     const r = grade(deCasteljau, (points: number[][]) => points[0].slice());
-    expect(r.counterexample).toMatchObject({ input: [[[-1], [0]], 0.05], expected: [-0.95], actual: [-1], message: 'component 0 is -1, expected -0.95' });
+    expect(r.counterexample).toMatchObject({ input: [[[0], [-1]], 0.05], expected: [-0.05], actual: [0], message: 'component 0 is 0, expected -0.05' });
   });
 });
 
