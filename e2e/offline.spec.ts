@@ -9,6 +9,7 @@ import type { AddressInfo } from 'node:net';
 import type { Page } from '@playwright/test';
 import { expect, frame, openLesson, reveal, test, waitForLesson } from './helpers';
 import { lessons } from './lessons';
+import { exerciseSources } from './exercises/index';
 
 test.use({ serviceWorkers: 'allow' });
 
@@ -98,6 +99,27 @@ async function deployableHost(upstream: URL) {
       }),
   };
 }
+
+test('a visited lesson grades its exercise offline', async ({ page, context }) => {
+  const slerp = lessons.find((l) => l.slug === 'slerp')!;
+  const answer = exerciseSources.find((s) => s.id === 'slerp')!.answer;
+  await openLesson(page, slerp.path, { reveal: false });
+  await keptOffline(page);
+  // Controlled now: the exercise worker's script (and what it imports) goes through the worker's cache.
+  await page.reload();
+  await waitForLesson(page);
+  expect(await page.evaluate((src) => window.__lesson!.grade('slerp', src), answer)).toMatchObject({ passed: true });
+  await keptOffline(page);
+
+  await context.setOffline(true);
+  await page.reload();
+  await waitForLesson(page);
+  const r = await page.evaluate((src) => window.__lesson!.grade('slerp', src), answer);
+  expect(r, JSON.stringify(r)).toMatchObject({ passed: true });
+  const wrong = await page.evaluate((src) => window.__lesson!.grade('slerp', src), exerciseSources.find((s) => s.id === 'slerp')!.wrong.source);
+  expect(wrong.passed).toBe(false);
+  expect(wrong.counterexample).toBeTruthy();
+});
 
 test('a deploy keeps the lessons read offline', async ({ page, context, baseURL }) => {
   const [read] = lessons;

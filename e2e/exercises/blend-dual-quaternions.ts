@@ -27,5 +27,6 @@ export const blendDualQuaternions: ExerciseSources = {
   const len = Math.hypot(sum[0], sum[1], sum[2], sum[3]);
   return sum.map((x) => x / len);
 }`,
+    shows: 'either',
   },
 };

@@ -27,5 +27,6 @@ function forwardKinematics(parents, local) {
   parents.forEach((p, j) => world.push(p < 0 ? local[j].slice() : mul(local[j], world[p])));
   return world;
 }`,
+    shows: 'sentence',
   },
 };

@@ -24,5 +24,6 @@ export const linearBlendSkinning: ExerciseSources = {
   });
   return out;
 }`,
+    shows: 'sentence',
   },
 };

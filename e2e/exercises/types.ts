@@ -9,6 +9,10 @@ export interface ExerciseSources {
   lesson: string;
   /** Passes: TypeScript or JavaScript, defining the function by its name. */
   answer: string;
-  /** Fails with a counterexample that "Show in the figure" can show. */
-  wrong: { mistake: string; source: string };
+  /**
+   * Fails with a counterexample. "Show in the figure" puts that case in the figure, or, where
+   * the figure cannot hold it (`shows: 'sentence'`), says why in a sentence and changes nothing;
+   * `'either'` where the random second run decides which counterexample comes out.
+   */
+  wrong: { mistake: string; source: string; shows?: 'figure' | 'sentence' | 'either' };
 }
