@@ -16,15 +16,42 @@ import { lessons } from './lessons';
 
 const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'];
 
+// The figures start paused: these tests are about the editor and the checker, and a playing clock
+// on software GL takes the main thread the typing needs.
+test.use({ reducedMotion: 'reduce' });
+
+/** E2E_STEP_TIMES=1 prints how long each step of an exercise test took. */
+const stepTimes = process.env.E2E_STEP_TIMES === '1';
+function stopwatch(label: string) {
+  let t = Date.now();
+  return (step: string) => {
+    if (stepTimes) console.log(`${label} ${step}: ${Date.now() - t} ms`);
+    t = Date.now();
+  };
+}
+
 /** The editor's text, line by line as CodeMirror shows it. */
 const editorText = (page: Page, id: string) =>
   page.locator(`#exercise-${id} .cm-line`).evaluateAll((lines) => lines.map((l) => l.textContent ?? '').join('\n'));
 
-/** Replaces the editor's text by typing `source` (CodeMirror indents new lines itself: the code means the same). */
+/**
+ * Replaces the editor's text from the keyboard: the first line key by key (CodeMirror's own key
+ * handling, auto-indent on Enter), the rest as one text input, as a paste or an input method
+ * gives it (key by key, a whole answer took 30 to 50 s on the 2-core machine).
+ */
 async function typeInto(page: Page, source: string): Promise<void> {
   await page.keyboard.press('ControlOrMeta+A');
   await page.keyboard.press('Delete');
-  await page.keyboard.type(source);
+  const cut = source.indexOf('\n');
+  const first = cut < 0 ? source : source.slice(0, cut);
+  await page.keyboard.type(first);
+  if (cut >= 0) {
+    await page.keyboard.press('Enter');
+    // Enter indented the new line: take that back, the rest brings its own indentation.
+    await page.keyboard.press('Shift+Home');
+    await page.keyboard.press('Delete');
+    await page.keyboard.insertText(source.slice(cut + 1));
+  }
 }
 
 for (const s of exerciseSources) {
@@ -33,7 +60,9 @@ for (const s of exerciseSources) {
     test(`exercise ${s.id}: typed, checked, shown in the figure, stopped, kept`, async ({ page }) => {
       test.skip(!lesson, `no lesson ${s.lesson}`);
       test.setTimeout(120_000 * TIMEOUT_SCALE);
+      const lap = stopwatch(s.id);
       await openLesson(page, lesson!.path, { reveal: false });
+      lap('open the lesson');
       const hook = await page.evaluate(() => window.__lesson!.exercises);
       const entry = hook.find((e) => e.id === s.id);
       expect(entry, `__lesson.exercises lists ${s.id}`).toBeTruthy();
@@ -59,6 +88,7 @@ for (const s of exerciseSources) {
       await expect(content).toHaveAttribute('aria-label', `Your ${entry!.signature}`);
       await expect(content).toBeFocused();
       expect(await editorChunk()).toBe(true);
+      lap('open the editor');
 
       // A correct answer, typed; Escape then Tab leaves the editor for Check my code.
       await typeInto(page, s.answer);
@@ -71,10 +101,12 @@ for (const s of exerciseSources) {
       await expect(result.locator('li').first()).toBeVisible();
       await expect(page.locator('[data-lesson-progress]')).toContainText('exercise');
       const typed = await editorText(page, s.id);
+      lap('type and check the answer');
 
       // axe with the editor open and a result shown.
       const axe = await new AxeBuilder({ page }).include(`#exercise-${s.id}`).withTags(AXE_TAGS).setLegacyMode(true).analyze();
       expect(axe.violations.map((v) => `${v.id}: ${v.help} (${v.nodes.map((n) => n.target.join(' ')).join(', ')})`)).toEqual([]);
+      lap('axe');
 
       // A wrong variant: its counterexample, then the figure shows that case.
       await content.click();
@@ -104,6 +136,7 @@ for (const s of exerciseSources) {
           .not.toBe(before);
         expect(await page.evaluate(() => window.__lesson!.params), 'Show in the figure sets the case').not.toEqual(paramsBefore);
       }
+      lap('the wrong variant, shown');
       // A solution opens after a failed check.
       await result.locator('.exercise-solution-open').click();
       await expect(section.locator('.exercise-solution')).toHaveAttribute('open', '');
@@ -124,6 +157,7 @@ for (const s of exerciseSources) {
         await expect.poll(() => page.evaluate((k) => window.__lesson!.params[k], key)).not.toBe(value);
       }
 
+      lap('an endless loop, and a control');
       // A syntax error names its line.
       const broken = await page.evaluate(([id, n]) => window.__lesson!.grade(id, `function ${n}() {\n  const x = 1;\n  return x +;\n}`), [s.id, name]);
       expect(broken).toMatchObject({ passed: false, line: 3 });
@@ -138,6 +172,7 @@ for (const s of exerciseSources) {
       await section.locator('.exercise-open').click();
       await expect(section.locator('.cm-content')).toBeVisible();
       expect(await editorText(page, s.id)).toBe(last);
+      lap('reload');
     });
   });
 }
