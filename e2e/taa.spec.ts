@@ -118,12 +118,15 @@ test.describe('lesson taa', () => {
     await test.step('a link restores the state, readouts and pixels', async () => {
       await setParams(page, { mode: 'variance-clip', t: 3, px: 20, py: 30, view: 'mask' });
       // The URL follows the state after a short delay.
-      await expect.poll(() => page.evaluate(() => location.search)).toContain('t=3');
+      // (Several edits in one burst: the first is written at once, the rest a moment later; wait for the last.)
+      await expect.poll(() => page.evaluate(() => location.search)).toMatch(/(?=.*\bt=3\b)(?=.*\bpx=20\b)(?=.*\bpy=30\b)(?=.*\bview=mask\b)/);
       const search = await page.evaluate(() => location.search);
       const before = await hashes(page, ['resolve']);
       const text = await readout(page, 'inspector', 'resolved RGB');
       await openLesson(page, `${URL}${search}`, { reveal: false });
       expect(await readout(page, 'resolve', 'frame n')).toBe('90 (replayed from 32)');
+      // The reload may keep the scroll position: the inspector mounts when it is near, so wait for it.
+      await reveal(page, 'inspector');
       expect(await readout(page, 'inspector', 'resolved RGB')).toBe(text);
       expect((await hashes(page, ['resolve'])).resolve).toBe(before.resolve);
     });
