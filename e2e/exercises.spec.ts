@@ -73,6 +73,10 @@ for (const s of exerciseSources) {
       const anchor = await heading.getAttribute('id');
       await expect(page.locator(`.toc a[href="#${anchor}"]`)).toHaveCount(1);
 
+      // Near the viewport, the exercise's runtime loads and adds its button.
+      await section.scrollIntoViewIfNeeded();
+      await expect(section.locator('.exercise-open')).toBeVisible();
+      await expect(section.locator('.exercise-needs-js')).toHaveCount(0);
       // Before opening: the starter as text, no editor code loaded.
       await expect(section.locator('.exercise-starter')).toBeVisible();
       const editorChunk = () => page.evaluate(() => performance.getEntriesByType('resource').some((e) => /\/editor-[\w-]+\.js$/.test(e.name)));
@@ -168,6 +172,7 @@ for (const s of exerciseSources) {
       expect(last).not.toBe(typed);
       await page.reload();
       await page.evaluate(() => window.__lesson!.ready);
+      await section.scrollIntoViewIfNeeded();
       await expect(section.locator('.exercise-open')).toHaveText(/Go on with your/);
       await section.locator('.exercise-open').click();
       await expect(section.locator('.cm-content')).toBeVisible();

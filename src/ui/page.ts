@@ -13,7 +13,7 @@ import { createPlot, type LivePlot } from './plots';
 import { editAnnouncement, inputDescription, touchHint } from './a11y';
 import { coerce, defaults, parseQuery, toQuery, type ParamValues, type Schema, unknownFigureNotice } from './params';
 import { enhanceQuestions } from './questions';
-import { mountExercises, type GradeHookResult } from './exercises';
+import type { ExercisesApi, GradeHookResult } from './exercises';
 
 /** The URL is rewritten at most this often (also while a figure plays). */
 const URL_INTERVAL_MS = 250;
@@ -768,10 +768,19 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
   showActiveRows();
   for (const n of notices) notify(n.message);
   enhanceQuestions(main);
-  // Exercises stay in the lesson; an embed shows its one figure only.
-  const exercises = embed
-    ? { list: [], grade: () => Promise.resolve({ passed: false, checks: 0, error: 'An embedded figure has no exercises.' }) }
-    : mountExercises<P>({
+  // Exercises stay in the lesson; an embed shows its one figure only. Their runtime (src/ui/exercises.ts)
+  // is a chunk of its own, loaded when an exercise comes near the viewport or the hook grades: it is no
+  // part of the page's first JavaScript.
+  const exerciseSections = embed ? [] : [...main.querySelectorAll<HTMLElement>('section.exercise[data-exercise]')];
+  const exerciseList = exerciseSections.map((s) => ({
+    id: s.dataset.exercise!,
+    signature: `${s.dataset.name}(${s.dataset.params ?? ''})`,
+    figure: lesson.exercises?.[s.dataset.exercise!]?.figure ?? null,
+  }));
+  let exercisesRuntime: Promise<ExercisesApi> | null = null;
+  const loadExercises = () =>
+    (exercisesRuntime ??= import('./exercises').then(({ mountExercises }) =>
+      mountExercises<P>({
         lesson: lesson.id,
         main,
         views: lesson.exercises ?? {},
@@ -790,7 +799,28 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
           f.stage?.invalidate();
         },
         onChange: (l) => changeListeners.push(l),
-      });
+      }),
+    ));
+  if (exerciseSections.length > 0) {
+    const approach = new IntersectionObserver(
+      (entries) => {
+        if (!entries.some((e) => e.isIntersecting)) return;
+        approach.disconnect();
+        loadExercises().catch((e: unknown) => {
+          for (const s of exerciseSections) {
+            const note = s.querySelector('.exercise-needs-js');
+            if (note) note.textContent = `The exercise could not be loaded (${(e as Error).message ?? e}). Are you offline on a page not read before?`;
+          }
+        });
+      },
+      { rootMargin: '150% 0px' },
+    );
+    for (const s of exerciseSections) approach.observe(s);
+  }
+  const gradeExercise = (id: string, source: string): Promise<GradeHookResult> => {
+    if (embed) return Promise.resolve({ passed: false, checks: 0, error: 'An embedded figure has no exercises.' });
+    return loadExercises().then((api) => api.grade(id, source));
+  };
   makeWideMathFocusable(main);
   if (embed) postHeightToParent();
 
@@ -887,8 +917,8 @@ export function mountLessonPage<S extends Schema>(lesson: LessonDef<S>): void {
       return { figures: out, stats: { ...stageStats }, playing: [...bindings].some((b) => b.clock.playing), webgl2, contexts: SharedGL.contexts() };
     },
     loseContext: (lose) => SharedGL.simulateLoss(lose),
-    exercises: exercises.list,
-    grade: (id, source) => exercises.grade(id, source),
+    exercises: exerciseList,
+    grade: gradeExercise,
     declared() {
       const out: Record<string, FigureDeclared> = {};
       for (const f of figures) {
