@@ -100,7 +100,7 @@ function showProduct(input: readonly unknown[], p: Params): Partial<Params> | st
     const q2 = asFigureQuat(second, false, p.q2Axis);
     if (q1 && q2) return { q1Axis: q1.axis, q1Angle: q1.angle, q1Length: q1.length, q2Axis: q2.axis, q2Angle: q2.angle };
   }
-  return 'The figure builds q1 and q2 from an axis in its list (x, y, z, (1, 1, 0), (0, 1, 1), (1, 1, 1)) and a whole number of degrees from 0° to 360°, q1 with a length from 0.5 to 2 and q2 of length 1, and this case’s a and b are not both of that kind.';
+  return 'The figure builds q1 and q2 from an axis in its list (x, y, z, (1, 1, 0), (0, 1, 1), (1, 1, 1)) and a whole number of degrees from 0° to 360°, q1 with a length from 0.5 to 2 in steps of 0.05 and q2 of length 1, and this case’s a and b are not both of that kind.';
 }
 
 export default defineLesson({

@@ -63,7 +63,7 @@ export function matrixText(m: ArrayLike<number>): string {
  */
 function showChain(input: readonly unknown[]): Partial<Params> | string {
   const [parents, local] = input;
-  const why = 'The chain figure is one chain of four joints (parents −1, 0, 1, 2) with bones of 1, 0.8 and 0.6 along x, each joint turning about z by a whole number of degrees';
+  const why = 'The chain figure is one chain of four joints (parents −1, 0, 1, 2) with bones of 1, 0.8 and 0.6 along x, joints 0, 1 and 2 each turning about z by a whole number of degrees';
   if (!Array.isArray(parents) || parents.length !== CHAIN_JOINTS || parents.some((q, j) => q !== CHAIN_PARENTS[j])) {
     return `${why}; this case’s skeleton has other parents.`;
   }

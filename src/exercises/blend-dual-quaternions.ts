@@ -44,8 +44,23 @@ function weightsFor(n: number): fc.Arbitrary<number[]> {
 const influencesOf = Array.from({ length: dq.MAX_INFLUENCES }, (_, i) => fc.tuple(fc.array(motion, { minLength: i + 1, maxLength: i + 1 }), weightsFor(i + 1)));
 const influences = fc.integer({ min: 1, max: dq.MAX_INFLUENCES }).chain((n) => influencesOf[n - 1]);
 
-/** Sets where signs matter: a motion with its own negative, and neighbours stored with opposite signs. */
+/**
+ * Three turns about z by 0°, 120° and 240°: each neighbour's dot product is ½, the outer two's −½.
+ * With the largest weight on the middle one no sign flips; a pivot on the first flips the last.
+ */
+const s60 = Math.sqrt(3) / 2;
+const pivotCase: unknown[] = [
+  [
+    [0, 0, 0, 1, 0, 0, 0, 0],
+    [0, 0, s60, 0.5, 0, 0, 0, 0],
+    [0, 0, s60, -0.5, 0, 0, 0, 0],
+  ],
+  [0.25, 0.5, 0.25],
+];
+
+/** Sets where signs matter: a motion with its own negative, the pivot case, and neighbours stored with opposite signs. */
 const antipodal: fc.Arbitrary<unknown[]> = fc.oneof(
+  fc.constant(pivotCase),
   motion.map((m) => [[m, m.map((x) => -x)], [0.5, 0.5]]),
   fc.tuple(motion, between(0.01, 0.99)).map(([m, w]) => [[m, m.map((x) => -x)], [w, 1 - w]]),
   fc

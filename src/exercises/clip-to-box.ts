@@ -79,7 +79,7 @@ export const exercise: Exercise = {
   id: 'clip-to-box',
   lesson: 'taa',
   signature: { name: 'clipToBox', params: ['h', 'lo', 'hi'] },
-  task: 'Return h moved along the line to the centre of the box [lo, hi] until it is inside; h itself (a copy) when it is inside already.',
+  task: 'Return h moved along the line to the centre of the box [lo, hi] until it reaches the box’s surface; h itself (a copy) when it is inside already.',
   starter: `function clipToBox(h, lo, hi) {
   // The centre of the box, and how far h is from it along each axis.
   const centre = lo.map((x, i) => (x + hi[i]) / 2);

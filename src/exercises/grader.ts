@@ -96,8 +96,8 @@ export interface GradeResult {
 export const FIXED_SEED = 19;
 export const DEFAULT_RUNS = 200;
 
-/** Name of the property every exercise has, added by {@link propertiesOf}. */
-export const UNCHANGED_ARGUMENTS = 'does not change its arguments';
+/** Name of the property every exercise has, added by {@link propertiesOf}: no argument changed, none given back as the result. */
+export const UNCHANGED_ARGUMENTS = 'returns a new value and does not change its arguments';
 
 /** A throw from the student's function, kept apart from a throw of the grader's own code. */
 export class StudentError extends Error {
@@ -187,10 +187,22 @@ function unchangedArguments(exercise: Exercise): Property {
     arbitrary: fc.oneof(...exercise.properties.map((p) => p.arbitrary)),
     check(fn, input) {
       const args = clone(input);
+      let result: unknown;
       try {
-        fn(...args);
+        result = fn(...args);
       } catch (e) {
         throw new StudentError(e);
+      }
+      // "Returns a new value": not an argument itself, nor a point inside one (points[0]).
+      if (result !== null && typeof result === 'object') {
+        for (let i = 0; i < args.length; i++) {
+          const arg = args[i];
+          const inside = Array.isArray(arg) && arg.some((x) => x === result);
+          if (arg === result || inside) {
+            const name = params[i] ?? `argument ${i + 1}`;
+            return { expected: 'a new array', actual: inside ? `an element of ${name}` : name, message: `it returns ${inside ? `an element of ${name}` : name} itself, not a new array (the caller's ${name} would change with it)` };
+          }
+        }
       }
       for (let i = 0; i < input.length; i++) {
         if (!sameData(args[i], input[i])) {

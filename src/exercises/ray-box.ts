@@ -56,7 +56,7 @@ const zeroComponent: unknown[][] = [
   [[-3, 0, 0.5], [1, 0, 0], [0, 0, 0], [2, 2, 2]], // along the face y = 0: t = 3
   [[-3, 2, 0.5], [2, 0, 0], [0, 0, 0], [2, 2, 2]], // along the face y = max.y: t = 1.5
   [[-3, 2, 2], [1, 0, -0], [0, 0, 0], [2, 2, 2]], // along an edge, with −0: t = 3
-  [[0.5, 0.5, 3], [0, 0, -1], [0, 0, 0], [1, 0, 1]], // a flat box (min.y = max.y), origin on its plane: t = 2
+  [[0.5, 0, 3], [0, 0, -1], [0, 0, 0], [1, 0, 1]], // a flat box (min.y = max.y), origin on its plane: t = 2
 ];
 
 const inside: fc.Arbitrary<unknown[]> = fc

@@ -36,11 +36,14 @@ gradesExercise(
       const l = Math.hypot(...s);
       return s.map((x) => x / l);
     },
-    'signs chosen against the first influence, not the one of largest weight': (dqs: D[], weights: number[]) => {
-      const s = sum(dqs, weights, 0);
-      const l = realLength(s);
-      return s.map((x) => x / l);
-    },
+    'signs chosen against the first influence, not the one of largest weight': [
+      (dqs: D[], weights: number[]) => {
+        const s = sum(dqs, weights, 0);
+        const l = realLength(s);
+        return s.map((x) => x / l);
+      },
+      'chooses each sign against the influence of largest weight (q and −q blend to q)',
+    ],
     'not normalized at all': (dqs: D[], weights: number[]) => sum(dqs, weights, heaviest(weights)),
     'only the real part normalized (the dual part left as summed)': (dqs: D[], weights: number[]) => {
       const s = sum(dqs, weights, heaviest(weights));

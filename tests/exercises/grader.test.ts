@@ -9,6 +9,7 @@ import { exercise as deCasteljau, reference as bezierRef } from '../../src/exerc
 import { grade, propertiesOf, replay, UNCHANGED_ARGUMENTS, type StudentFn } from '../../src/exercises/grader';
 import { exercises } from '../../src/exercises/index';
 import { exercise as slerp, reference as slerpRef } from '../../src/exercises/slerp';
+import { exercise as clipToBoxExercise, reference as clipRef } from '../../src/exercises/clip-to-box';
 
 describe('the exercises with fixed ids (issue 19)', () => {
   it('are the eleven of the table, with their signatures, in course order', () => {
@@ -26,7 +27,7 @@ describe('the exercises with fixed ids (issue 19)', () => {
       'taa: clip-to-box clipToBox(h, lo, hi)',
     ]);
   });
-  it('every property is named in words and "does not change its arguments" is last', () => {
+  it('every property is named in words and "returns a new value and does not change its arguments" is last', () => {
     for (const e of exercises) {
       const names = propertiesOf(e).map((p) => p.name);
       expect(names.at(-1)).toBe(UNCHANGED_ARGUMENTS);
@@ -72,6 +73,16 @@ describe('grade', () => {
     expect(r.passed).toBe(false);
     expect(r.property).toBe(UNCHANGED_ARGUMENTS);
     expect(r.counterexample?.message).toBe('points was changed by the call');
+  });
+  it('fails it for a function that gives back its argument, or a point of it, instead of a new array', () => {
+    // de Casteljau at t = 0 is points[0]; the grader's copies make it harmless there, the caller's would change.
+    const r = grade(deCasteljau, (points: number[][], t: number) => (t === 0 ? points[0] : bezierRef(points, t)));
+    expect(r.passed).toBe(false);
+    expect(r.property).toBe(UNCHANGED_ARGUMENTS);
+    expect(r.counterexample?.message).toBe("it returns an element of points itself, not a new array (the caller's points would change with it)");
+    const c = grade(clipToBoxExercise, (h: number[], lo: number[], hi: number[]) => (h.every((x, i) => x >= lo[i] && x <= hi[i]) ? h : clipRef(h, lo, hi)));
+    expect(c.property).toBe(UNCHANGED_ARGUMENTS);
+    expect(c.counterexample?.message).toMatch(/^it returns h itself/);
   });
   it('counts a change of 0 to −0 as a change', () => {
     const r = grade(slerp, (a: number[], b: number[], t: number) => {
