@@ -30,7 +30,17 @@ function stopwatch(label: string) {
   };
 }
 
-/** The editor's text, line by line as CodeMirror shows it. */
+/** The code kept for exercise `id` in this copy of the site (localStorage), or null. */
+const storedCode = (page: Page, id: string) =>
+  page.evaluate((suffix) => {
+    for (let i = 0; i < localStorage.length; i++) {
+      const k = localStorage.key(i)!;
+      if (k.startsWith('basic-animation:exercise:') && k.endsWith(suffix)) return localStorage.getItem(k);
+    }
+    return null;
+  }, `:${id}`);
+
+/** The editor's text, line by line as CodeMirror shows it (the lines it has drawn). */
 const editorText = (page: Page, id: string) =>
   page.locator(`#exercise-${id} .cm-line`).evaluateAll((lines) => lines.map((l) => l.textContent ?? '').join('\n'));
 
@@ -104,7 +114,8 @@ for (const s of exerciseSources) {
       await expect(result.locator('.exercise-passed')).toContainText(/All \d+ checks passed/, { timeout: 15_000 * TIMEOUT_SCALE });
       await expect(result.locator('li').first()).toBeVisible();
       await expect(page.locator('[data-lesson-progress]')).toContainText('exercise');
-      const typed = await editorText(page, s.id);
+      const typed = await storedCode(page, s.id);
+      expect(typed, 'the code is kept once checked').toBeTruthy();
       lap('type and check the answer');
 
       // axe with the editor open and a result shown.
@@ -128,9 +139,21 @@ for (const s of exerciseSources) {
       await expect(status).not.toBeEmpty();
       const drawn = /^The figure (draws|shows)/.test((await status.textContent()) ?? '');
       if (s.wrong.shows === 'sentence' || (s.wrong.shows === 'either' && !drawn)) {
-        // The figure cannot hold this case: it says why, and nothing the reader set changes.
+        // The figure cannot hold this case: it says why, and nothing the reader set changes; a figure
+        // that draws with the student's code does so on its own case.
         expect(drawn, 'a sentence, not a drawing').toBe(false);
         expect(await page.evaluate(() => window.__lesson!.params)).toEqual(paramsBefore);
+        const draws = await section.locator('.exercise-draw').count();
+        if (draws > 0) {
+          await expect(section.locator('.exercise-draw')).toHaveAttribute('aria-pressed', 'true');
+          await expect(status).toContainText(/It draws your/);
+          await expect
+            .poll(async () => {
+              await frame(page);
+              return page.evaluate((f) => window.__lesson!.snapshot([f!])[f!].hash, figure);
+            }, { message: 'the figure draws the student’s function on its own case' })
+            .not.toBe(before);
+        }
       } else {
         await expect
           .poll(async () => {
@@ -168,15 +191,19 @@ for (const s of exerciseSources) {
       expect(broken.error).toMatch(/SyntaxError/);
 
       // The code survives a reload (the wrong variant, the last one checked).
-      const last = await editorText(page, s.id);
+      const last = await storedCode(page, s.id);
       expect(last).not.toBe(typed);
+      expect(last).toContain(s.wrong.source.split('\n').at(-1)!.trim());
       await page.reload();
       await page.evaluate(() => window.__lesson!.ready);
       await section.scrollIntoViewIfNeeded();
       await expect(section.locator('.exercise-open')).toHaveText(/Go on with your/);
       await section.locator('.exercise-open').click();
       await expect(section.locator('.cm-content')).toBeVisible();
-      expect(await editorText(page, s.id)).toBe(last);
+      // What the editor holds again (CodeMirror draws only the lines near the viewport: compare its first lines).
+      expect(await storedCode(page, s.id)).toBe(last);
+      const shown = await editorText(page, s.id);
+      expect(last!.startsWith(shown.split('\n').slice(0, 2).join('\n')), `editor shows ${JSON.stringify(shown.slice(0, 80))}`).toBe(true);
       lap('reload');
     });
   });

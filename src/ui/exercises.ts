@@ -427,9 +427,14 @@ export function mountExercises<P>(host: ExerciseHost<P>): ExercisesApi {
       if (!view?.show) return;
       const patch = view.show(input, host.params());
       if (typeof patch === 'string') {
+        // The figure cannot hold this case: say why, and where it can draw the student's function on
+        // its own case, do that (nothing the reader set changes).
+        drawNote = patch;
         drawStatus.textContent = patch;
+        if (view.calls) await setDrawing(true);
         return;
       }
+      drawNote = '';
       host.setParams(patch);
       await host.reveal(view.figure);
       if (view.calls) await setDrawing(true);
@@ -437,6 +442,8 @@ export function mountExercises<P>(host: ExerciseHost<P>): ExercisesApi {
     }
 
     // Draw with my code: the figure asks the student's function for its values on every change.
+    /** Why the figure could not show the last counterexample, said before what it draws instead. */
+    let drawNote = '';
     let drawing = false;
     let drawPending = false;
     let drawBusy = false;
@@ -472,13 +479,17 @@ export function mountExercises<P>(host: ExerciseHost<P>): ExercisesApi {
         }
         const failed = r.values.find((v): v is { error: string; line?: number } => 'error' in v);
         host.drawStudent(view.figure, r.values.map((v) => ('value' in v ? v.value : undefined)), name);
-        drawStatus.textContent = failed
+        const said = failed
           ? `The figure draws your ${name} where it returned a value; it threw ${failed.error}${failed.line ? ` (line ${failed.line})` : ''} for some inputs.`
           : `The figure draws your ${name}, with the reference faint beside it.`;
+        drawStatus.textContent = drawNote ? `${drawNote} ${said.replace('The figure draws', 'It draws')}` : said;
       }
       drawBusy = false;
     }
-    draw?.addEventListener('click', () => void setDrawing(!drawing));
+    draw?.addEventListener('click', () => {
+      drawNote = '';
+      void setDrawing(!drawing);
+    });
     host.onChange(() => {
       if (drawing) scheduleDraw();
     });
