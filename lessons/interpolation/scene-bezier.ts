@@ -10,7 +10,7 @@ import {
   deCasteljauLevelsInto,
   deCasteljauLevelsLength,
 } from '../../src/core/interpolation';
-import { figureScene, fillCanvas } from '../../src/render/figure';
+import { figureScene, fillCanvas, isFiniteNumbers } from '../../src/render/figure';
 import { Discs, enableDrag, nearestHandle, Stroke, View2D } from '../../src/render/gizmos2d';
 import type { SceneContext } from '../../src/render/stage';
 import { palette } from '../../src/render/theme';
@@ -40,7 +40,7 @@ export function deCasteljauCalls(p: P): unknown[][] {
 
 /** The student's value as a 2D point in `out`, or false when it is not two finite numbers. */
 function studentPoint(out: Float64Array, v: unknown): boolean {
-  if (!Array.isArray(v) || v.length !== 2 || !v.every((x) => typeof x === 'number' && Number.isFinite(x))) return false;
+  if (!isFiniteNumbers(v, 2)) return false;
   out[0] = v[0] as number;
   out[1] = v[1] as number;
   return true;

@@ -7,6 +7,7 @@
 import { DEG } from '../../src/core/angles';
 import { lbsRadiusRatio } from '../../src/core/skinning';
 import { css, palette } from '../../src/render/theme';
+import { isFiniteNumbers } from '../../src/render/figure';
 import { formatDegrees, formatNumber } from '../../src/ui/format';
 import { defineLesson, type PlotSeries } from '../../src/ui/lesson';
 import { childWeight, dqsJointTurn, measure, normalRuleGap, radiusCurves, RINGS, ringX, volumeCurves } from './model';
@@ -28,7 +29,7 @@ const volumeSeries: PlotSeries[] = [
 
 const ratio = (x: number) => formatNumber(x, 3);
 
-const isDualQuat = (v: unknown): v is number[] => Array.isArray(v) && v.length === 8 && v.every((x) => typeof x === 'number' && Number.isFinite(x));
+const isDualQuat = (v: unknown): v is number[] => isFiniteNumbers(v, 8);
 const sameNumbers = (a: readonly number[], b: readonly number[]) => a.every((x, i) => Math.abs(x - b[i]) <= 1e-12);
 
 /** The blend widths of the slider (0 to 4 by 0.1), the current one first. */

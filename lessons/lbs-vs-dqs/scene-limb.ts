@@ -10,7 +10,7 @@
 import { BufferAttribute, BufferGeometry, LineBasicMaterial, LineSegments, Mesh, type Vector3 } from 'three';
 import { DEG } from '../../src/core/angles';
 import { skinDQS, skinLBS } from '../../src/core/skinning';
-import { figureScene, split, whole } from '../../src/render/figure';
+import { figureScene, isFiniteNumbers, split, whole } from '../../src/render/figure';
 import { BoneUniforms, createSkinnedMaterial, SkinReadback, type SkinningMethod } from '../../src/render/gpu/skinning';
 import type { SceneContext } from '../../src/render/stage';
 import { palette } from '../../src/render/theme';
@@ -76,7 +76,7 @@ export function bendTwistDualQuat(twistDeg: number, bendDeg: number): number[] {
  * ring by |r|². Writes out[o…o+2]; false when v is not 8 finite numbers.
  */
 function applyStudent(out: Float32Array, o: number, v: unknown, x: number, y: number, z: number): boolean {
-  if (!Array.isArray(v) || v.length !== 8 || !v.every((c) => typeof c === 'number' && Number.isFinite(c))) return false;
+  if (!isFiniteNumbers(v, 8)) return false;
   const [rx, ry, rz, rw, dx, dy, dz, dw] = v as number[];
   const dot = rx * x + ry * y + rz * z, k = rw * rw - (rx * rx + ry * ry + rz * rz);
   out[o] = k * x + 2 * dot * rx + 2 * rw * (ry * z - rz * y) + 2 * (rw * dx - dw * rx + (ry * dz - rz * dy));

@@ -9,7 +9,7 @@
 import { DEG } from '../../src/core/angles';
 import { dot, normalize, scale, squaredNorm } from '../../src/core/quaternion';
 import { arcPlaneCoords, interpolate, slerpOmega, type InterpolationMethod } from '../../src/core/slerp';
-import { figureScene, split, tile, whole } from '../../src/render/figure';
+import { figureScene, isFiniteNumbers, split, tile, whole } from '../../src/render/figure';
 import { arcPoints, circlePoints, Discs, Stroke, View2D } from '../../src/render/gizmos2d';
 import { Arrow, orient, orientationMarker, View3D } from '../../src/render/gizmos3d';
 import { drawPlayhead, fillRect } from '../../src/render/overlay';
@@ -129,7 +129,7 @@ export function createArcScene(ctx: SceneContext<Params>) {
     const mineXY = new Float64Array(2 * ARC);
     /** The student's value as a quaternion in `q`, or false when it is not 4 finite numbers. */
     const studentQuat = (v: unknown) => {
-      if (!Array.isArray(v) || v.length !== 4 || !v.every((x) => typeof x === 'number' && Number.isFinite(x))) return false;
+      if (!isFiniteNumbers(v, 4)) return false;
       for (let i = 0; i < 4; i++) q[i] = v[i] as number;
       return true;
     };

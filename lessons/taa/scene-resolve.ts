@@ -13,7 +13,7 @@
  */
 import { DataTexture, DoubleSide, GLSL3, Mesh, PlaneGeometry, RawShaderMaterial, Uniform, Vector2, Vector3, type Texture } from 'three';
 import { clipToBox, yCoCgToRgb } from '../../src/core/taa';
-import { figureScene, whole } from '../../src/render/figure';
+import { figureScene, isFiniteNumbers, whole } from '../../src/render/figure';
 import { Markers } from '../../src/render/markers';
 import { targetSupport, type TargetPrecision } from '../../src/render/gpu';
 import { TaaScenePass } from '../../src/render/gpu/taa-scene';
@@ -236,7 +236,7 @@ export function createResolveScene(ctx: SceneContext<Params>, show: 'param' | 'c
     };
     /** The student's value as 3 finite numbers in `clipped`, or false. */
     const studentColour = (v: unknown) => {
-      if (!Array.isArray(v) || v.length !== 3 || !v.every((x) => typeof x === 'number' && Number.isFinite(x))) return false;
+      if (!isFiniteNumbers(v, 3)) return false;
       for (let k = 0; k < 3; k++) clipped[k] = v[k] as number;
       return true;
     };

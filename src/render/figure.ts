@@ -53,6 +53,17 @@ export interface FigureKit<P> {
   own<T extends { dispose(): void }>(resource: T): T;
 }
 
+/**
+ * Draw with my code: whether a value the student's function gave is an array
+ * of exactly n finite numbers (the only values a scene draws; any other is
+ * skipped and said in its label).
+ */
+export function isFiniteNumbers(v: unknown, n: number): v is number[] {
+  if (!Array.isArray(v) || v.length !== n) return false;
+  for (const x of v) if (typeof x !== 'number' || !Number.isFinite(x)) return false;
+  return true;
+}
+
 export function figureScene<P>(ctx: SceneContext<P>, build: (kit: FigureKit<P>) => FigureParts<P>): Scene<P> {
   const labels = new Labels(ctx.stage.host);
   const owned: { dispose(): void }[] = [];
